@@ -245,7 +245,10 @@ TABLE: list[tuple[str, str, list[str], list[str]]] = [
     (K, "Rinse off the apple and place it on the plate", ["Apple=CLEANED", "Plate<Apple"],
      ["CleanObject(Apple)", "PutObject(Apple, Plate)"]),
     (K, "Turn off the coffee maker", ["CoffeeMachine=OFF"], ["SwitchOff(CoffeeMachine)"]),
-    (K, "Clear the counter", ["CounterTop=EMPTY"], []),
+    (K, "Clear the counter", ["CounterTop=EMPTY"],  # each thing on it goes where it belongs (data/homes.yaml)
+     ["PutObject(Pot, StoveBurner)", "PutObject(Knife, Drawer)", "PutObject(Lettuce, Fridge)",
+      "PutObject(Tomato, Fridge)", "PutObject(Potato, Fridge)", "PutObject(Apple, Fridge)", "PutObject(Mug, Cabinet)",
+      "PutObject(Bowl, Cabinet)", "PutObject(SaltShaker, Cabinet)", "PutObject(PepperShaker, Cabinet)"]),
     (L, "Lay the newspaper on the coffee table and turn on the TV", ["CoffeeTable<Newspaper", "Television=ON"],
      ["PutObject(Newspaper, CoffeeTable)", "SwitchOn(Television)"]),
     (L, "Open the laptop and turn it on", ["Laptop=OPENED", "Laptop=ON"], ["OpenObject(Laptop)", "SwitchOn(Laptop)"]),

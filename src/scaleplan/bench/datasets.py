@@ -40,6 +40,8 @@ class BenchmarkTask:
     line: int
     team: str | None = None
     """A team spec (``robots.parse_team``) used instead of ``robot_ids`` when given."""
+    kind: str = ""
+    """The kind of language the task tests (optional ``kind`` field of our own corpus)."""
 
 
 @dataclass(frozen=True)
@@ -103,6 +105,7 @@ def _task(record: Any) -> BenchmarkTask:
         source="",
         line=0,
         team=team.strip() if team is not None else None,
+        kind=str(record.get("kind", "")),
     )
 
 

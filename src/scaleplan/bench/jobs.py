@@ -117,6 +117,13 @@ class JobResult:
     robots_used: int | None = None
     repairs: int = 0
     steps: int = 0
+    kind: str = ""
+    """The task's kind of language (our corpus's ``kind`` field), for the understanding table."""
+    goals_predicted: int | None = None
+    goals_matched: int | None = None
+    """Understanding: how many goal entries were proposed and how many match the ground truth."""
+    partial: bool = False
+    """Part of the instruction was not understood (``not_understood`` is not empty)."""
     artefacts: Mapping[str, str] = field(default_factory=FrozenDict, compare=False)
     """Log files for ``DIR/jobs/<slug>/`` (plan.json, calls.jsonl, trace.jsonl, ...); not kept in the store."""
 

@@ -10,6 +10,8 @@ method                    model  what
 ``llm-sf``                yes    ablation: the model picks relevant objects (shallow filtering)
 ``offline-fd``            no     reference: the offline reasoner's goals (whatever ``--llm`` says) over the
                                  unfiltered problem, Fast Downward lama
+``oracle-goals``          no     reference: the task's ground-truth goals straight to filtering and planning
+                                 (the ceiling of every method: understanding taken out)
 ``llm-as-planner``        yes    baseline: the model writes multi-robot action sequences
 ``llm+p``                 yes    baseline: model-written PDDL problem over the full scene, Fast Downward
 ``lamma-p-pddl``          yes    baseline: LaMMA-P, sub-plans combined and executed as is
@@ -21,7 +23,7 @@ A method that needs a model and is given ``--llm offline`` is not run: its row s
 they return a schedule, which the method executes in ThorSim and scores here.
 
 >>> sorted(m for m in METHODS if not METHODS[m].needs_model)
-['no-ef', 'no-ef+jtp', 'offline-fd', 'scale-plan', 'verified']
+['no-ef', 'no-ef+jtp', 'offline-fd', 'oracle-goals', 'scale-plan', 'verified']
 """
 
 from __future__ import annotations
@@ -79,6 +81,7 @@ def _pipeline(
     joint: bool = False,
     planner: str = "builtin",
     offline: bool = False,
+    oracle: bool = False,
 ) -> JobResult:
     from scaleplan.pipeline.run import plan_instruction  # the pipeline is heavy; import it in the worker
 
@@ -97,6 +100,7 @@ def _pipeline(
         filtering=filtering,
         joint_decompose_allocate=joint,
         planner_timeout=context.planner_timeout,
+        oracle_goals=oracle,
     )
     outcome, artefacts = plan_instruction(request)
     return result_from_outcome(context.key, task, outcome, artefacts)
@@ -177,6 +181,9 @@ METHODS: dict[str, Method] = {
                partial(_pipeline, mode=Mode.SCALE_PLAN, filtering=Filtering.MODEL_SHALLOW)),
         _entry("offline-fd", False, "reference", "the reasoner's goals, unfiltered problem, Fast Downward",
                partial(_pipeline, mode=Mode.SCALE_PLAN, filtering=Filtering.NONE, planner="fd-lama", offline=True)),
+        _entry("oracle-goals", False, "reference", "the task's own goal entries, then the offline pipeline: "
+               "the ceiling of every method (understanding taken out)",
+               partial(_pipeline, mode=Mode.VERIFIED, offline=True, oracle=True)),
         _entry("llm-as-planner", True, "baseline", "the model writes action sequences",
                partial(_baseline, name="llm-as-planner")),
         _entry("llm+p", True, "baseline", "model-written PDDL problem, Fast Downward",

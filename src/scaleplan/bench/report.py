@@ -239,6 +239,40 @@ def clutter_table(results: Results) -> Table:
     )
 
 
+def understanding_table(results: Results) -> Table:
+    """Per method, category and kind of language: how well the goals were read, before any planning."""
+    rows = []
+    for method, llm in results.runs():
+        jobs = [j for j in results.select(method, llm) if j.goals_predicted is not None]
+        if not jobs or method == "oracle-goals":
+            continue
+        groups: list[tuple[str, list[JobResult]]] = [
+            (c, [j for j in jobs if c == OVERALL or j.category == c]) for c in results.categories()]
+        kinds = sorted({j.kind for j in jobs if j.kind})
+        groups += [(f"kind: {k}", [j for j in jobs if j.kind == k]) for k in kinds]
+        for group, members in groups:
+            if not members:
+                continue
+            predicted = sum(j.goals_predicted or 0 for j in members)
+            matched = sum(j.goals_matched or 0 for j in members)
+            true = sum(j.goals for j in members)
+            exact = sum(1 for j in members if j.goals_matched == j.goals_predicted == j.goals)
+            partial = sum(1 for j in members if j.partial)
+            rows.append((method, llm, group, str(len(members)), _pct(matched / predicted if predicted else None),
+                         _pct(matched / true if true else None), _pct(exact / len(members)), str(partial),
+                         _pct(_mean_of([j for j in members if j.status.scored], lambda j: float(j.complete)))))
+    return Table(
+        "understanding",
+        "Understanding: predicted goal entries against the ground truth, %",
+        ("Method", "LLM", "Group", "No. tasks", "precision", "recall", "exact set", "partly understood", "TCR"),
+        tuple(rows),
+        ("an entry matches when type (pieces as wholes, a SinkBasin as its Sink), state, contained items and "
+         "num_contains agree (scaleplan.scoring.understanding); precision and recall are over all entries of the "
+         "group; exact set: the task's entries all match one to one; partly understood: words were left "
+         "ungrounded",),
+    )
+
+
 def failures_table(results: Results) -> Table:
     order = {cause: i for i, cause in enumerate(Cause)}
     failed = [j for j in results.jobs if j.status.scored and not j.complete]
@@ -290,6 +324,8 @@ def build_tables(jobs: Sequence[JobResult], *, paper: bool = True) -> tuple[Tabl
     tables = [table_ii(results), table_iii(results), table_iv(results)]
     if len({j.key.clutter for j in results.jobs}) > 1:
         tables.append(clutter_table(results))
+    if any(j.goals_predicted is not None for j in results.jobs):
+        tables.append(understanding_table(results))
     tables.append(failures_table(results))
     return tuple(tables)
 

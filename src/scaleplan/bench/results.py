@@ -16,6 +16,7 @@ from scaleplan.bench.datasets import BenchmarkTask
 from scaleplan.bench.jobs import Cause, JobKey, JobResult, JobStatus
 from scaleplan.pipeline.outcome import PlanOutcome, Stage
 from scaleplan.scoring.metrics import TaskScore, score_task
+from scaleplan.scoring.understanding import understanding
 from scaleplan.sim.executor import ExecutionResult, SkillRecord
 
 NOT_PLANNING = frozenset({Stage.EXECUTE.value, Stage.SCORE.value})
@@ -151,6 +152,8 @@ def result_from_outcome(
         logs["first_failure.txt"] = failure_text + "\n"
     filtered = outcome.filtered
     schedule = outcome.schedule
+    proposal = outcome.proposal
+    read = understanding(proposal.goals, task.goals) if proposal is not None else None
     return JobResult(
         key=key,
         status=status,
@@ -165,6 +168,10 @@ def result_from_outcome(
         failure_stage=outcome.failure.stage.value if outcome.failure is not None else "",
         failure_message=outcome.failure.message if outcome.failure is not None else "",
         first_failure=describe_record(first) if first is not None else "",
+        kind=task.kind,
+        goals_predicted=read.predicted if read is not None else None,
+        goals_matched=read.matched if read is not None else None,
+        partial=bool(proposal is not None and proposal.ungrounded),
         planning_seconds=planning,
         model_seconds=model,
         compute_seconds=max(planning - model, 0.0),

@@ -8,7 +8,8 @@ Examples:
 Robots: SMART-LLM ids ("1,2,3", needs --data-dir) or a YAML/JSON robots file; default: the built-in team.
 Scenes: kitchen, living_room, bedroom, bathroom (built in), FloorPlanN (needs --data-dir), or a JSON file.
 Exit codes: 0 planned (and executed, if asked, with every goal met); 2 bad input; 3 no plan found;
-4 execution failed or goals unmet; 5 model backend unusable (unreachable, timing out, key missing).
+4 execution failed or goals unmet; 5 model backend unusable (unreachable, timing out, key missing);
+6 part of the instruction was not understood (the rest was planned; --allow-partial makes this 0).
 A model answer that is still wrong after its repair round is a failed stage: exit 3.
 """
 
@@ -31,6 +32,7 @@ from scaleplan.planners.registry import PLANNERS
 EXIT_NO_PLAN = 3
 EXIT_EXECUTION = 4
 EXIT_MODEL = 5
+EXIT_PARTIAL = 6
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -55,9 +57,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--llm-timeout", type=float, default=60.0, metavar="S",
                         help="seconds per model request before it counts as failed (default: 60)")
     parser.add_argument("--json", action="store_true", help="print the outcome as JSON instead of tables")
+    parser.add_argument("--allow-partial", action="store_true",
+                        help="exit 0 even when part of the instruction was not understood (default: exit 6)")
 
 
-def exit_code(outcome: PlanOutcome) -> int:
+def exit_code(outcome: PlanOutcome, *, allow_partial: bool = False) -> int:
+    """0 success, 3 no plan, 4 execution failed or goals unmet, 6 only part of the instruction understood."""
     if outcome.failure is not None:
         if outcome.failure.stage is Stage.EXECUTE:
             return EXIT_EXECUTION
@@ -67,6 +72,8 @@ def exit_code(outcome: PlanOutcome) -> int:
             return EXIT_EXECUTION
         if outcome.execution.first_failure is not None:
             return EXIT_EXECUTION
+    if outcome.proposal is not None and outcome.proposal.partial and not allow_partial:
+        return EXIT_PARTIAL
     return 0
 
 
@@ -99,4 +106,4 @@ def run(args: argparse.Namespace) -> int:
         render_outcome(console, outcome)
         if args.out is not None:
             console.print(f"[dim]wrote {', '.join(sorted(artefacts))} to {args.out}[/dim]")
-    return exit_code(outcome)
+    return exit_code(outcome, allow_partial=args.allow_partial)

@@ -56,6 +56,15 @@ class Proposal:
     after: tuple[tuple[int, ...], ...] = ()
     """Per terminal action, the indices of the terminal actions it must follow ("first ... then ...")."""
     notes: tuple[str, ...] = ()
+    questions: tuple[str, ...] = ()
+    """What a person would ask where the reading had to choose between meanings."""
+    confidence: float | None = None
+    """The offline reader's confidence in [0, 1] (None when a model proposed)."""
+
+    @property
+    def partial(self) -> bool:
+        """Part of the instruction was not understood: planning covers only the rest."""
+        return bool(self.ungrounded)
 
     def __post_init__(self) -> None:
         if self.after and len(self.after) != len(self.terminal_actions):

@@ -11,8 +11,12 @@ The model-driven version is :func:`scaleplan.pipeline.prompted.propose`; both re
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 from scaleplan.pipeline.outcome import Proposal
+from scaleplan.reasoner.goal_actions import actions_for_goals, present_types
 from scaleplan.reasoner.interpret import interpret
+from scaleplan.task import GoalEntry
 from scaleplan.world.scene import Scene
 
 
@@ -33,4 +37,13 @@ def propose_offline(instruction: str, scene: Scene) -> Proposal:
         ungrounded=reading.ungrounded,
         after=tuple(after),
         notes=reading.notes,
+        questions=reading.questions,
+        confidence=reading.confidence,
     )
+
+
+def propose_from_goals(goals: Sequence[GoalEntry], scene: Scene) -> Proposal:
+    """The reference ``oracle-goals``: known goal entries, with the terminal actions that reach them."""
+    present = present_types(sorted({o.object_type for o in scene.objects}))
+    return Proposal(goals=tuple(goals), terminal_actions=actions_for_goals(goals, present),
+                    notes=("goals given (oracle-goals), not read from the instruction",))

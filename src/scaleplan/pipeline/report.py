@@ -26,6 +26,9 @@ def outcome_json(outcome: PlanOutcome) -> dict[str, Any]:
         "goals": [str(g) for g in proposal.goals] if proposal else [],
         "terminal_actions": [str(a) for a in proposal.terminal_actions] if proposal else [],
         "not_understood": list(proposal.ungrounded) if proposal else [],
+        "understanding": "partial" if proposal is not None and proposal.partial else "full",
+        "questions": list(proposal.questions) if proposal else [],
+        "confidence": proposal.confidence if proposal else None,
         "filtered": None if filtered is None else {
             "actions": list(filtered.kept_actions), "objects": list(filtered.relevant_objects),
             "action_ratio": round(filtered.action_ratio, 4), "object_ratio": round(filtered.object_ratio, 4),
@@ -67,7 +70,10 @@ def render_outcome(console: Console, outcome: PlanOutcome) -> None:
         console.print("goals: " + ("; ".join(str(g) for g in proposal.goals) or "none"))
         console.print("terminal actions: " + (", ".join(str(a) for a in proposal.terminal_actions) or "none"))
         if proposal.ungrounded:
-            console.print(f"[yellow]not understood: {', '.join(proposal.ungrounded)}[/yellow]")
+            console.print(f"[yellow]not understood: {', '.join(proposal.ungrounded)} - only the rest is planned"
+                          "[/yellow]")
+        for question in proposal.questions:
+            console.print(f"[yellow]question: {question}[/yellow]")
     for note in outcome.notes:
         console.print(f"[dim]note: {note}[/dim]")
     if outcome.filtered is not None:
@@ -113,6 +119,8 @@ def render_outcome(console: Console, outcome: PlanOutcome) -> None:
     if outcome.score is not None:
         score = outcome.score
         verdict = "[green]all goals met[/green]" if score.complete else "[red]goals unmet[/red]"
+        if score.complete and proposal is not None and proposal.partial:
+            verdict = "[yellow]the understood goals are met, but part of the instruction was not understood[/yellow]"
         unmet = f"; unmet: {'; '.join(str(g) for g in score.unmet)}" if score.unmet else ""
         console.print(f"{verdict}: GCR {score.gcr:.2f}{unmet}")
     if outcome.failure is not None:

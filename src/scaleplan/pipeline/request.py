@@ -49,3 +49,5 @@ class PlanRequest:
     joint_decompose_allocate: bool = False  # ablation "no-ef+jtp": decomposition and allocation in one call
     planner_timeout: float = 30.0
     max_repairs: int = 5
+    oracle_goals: bool = False  # reference "oracle-goals": ``goals`` go straight to filtering and planning
+    allow_partial: bool = False  # a partly understood instruction counts as a success

@@ -38,7 +38,7 @@ from scaleplan.pipeline.outcome import (
     Subtask,
     SubtaskPlan,
 )
-from scaleplan.pipeline.propose import propose_offline
+from scaleplan.pipeline.propose import propose_from_goals, propose_offline
 from scaleplan.pipeline.relevance import GroundedTask, filter_task, ground_proposal, keep_objects, unfiltered
 from scaleplan.pipeline.repair import repair, validate
 from scaleplan.pipeline.request import Filtering, PlanRequest
@@ -222,6 +222,8 @@ def _calls(artefacts: Artefacts, log: CallLog) -> Artefacts:
 
 def _propose(request: PlanRequest, scene: Scene, domain: Domain, model: ChatModel | None,
              log: CallLog) -> Proposal | StageFailure:
+    if request.oracle_goals:
+        return propose_from_goals(request.goals, scene)
     if model is None:
         return propose_offline(request.instruction, scene)
     from scaleplan.pipeline import prompted

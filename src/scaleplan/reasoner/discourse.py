@@ -38,6 +38,8 @@ class Discourse:
     last_intent: Intent | None = None
     last_verb: str | None = None
     last_destination: str | None = None
+    cleared: dict[int, tuple[str, str | None]] = field(default_factory=dict)  # clause -> (surface, where to)
+    moved: set[str] = field(default_factory=set)  # surfaces whose things were given a place
 
 
 def reverse_links(raw: Sequence[RawClause], readings: list[ClauseReading]) -> list[ClauseReading]:

@@ -17,6 +17,7 @@ from collections.abc import Sequence
 from dataclasses import replace
 
 from scaleplan.reasoner import conventions as conv
+from scaleplan.reasoner.areas import relocations
 from scaleplan.reasoner.categories import known_type
 from scaleplan.reasoner.clauses import Link, RawClause, split_clauses, tokenize, verb_lemma
 from scaleplan.reasoner.discourse import (
@@ -28,6 +29,8 @@ from scaleplan.reasoner.discourse import (
     resolve_pronoun,
     reverse_links,
 )
+from scaleplan.reasoner.frames import Frame, read_frames
+from scaleplan.reasoner.frames import verb_similarity as _verb_similarity
 from scaleplan.reasoner.lexicon import (
     DESTINATION_WORDS,
     NEAR_WORDS,
@@ -39,11 +42,11 @@ from scaleplan.reasoner.lexicon import (
     Intent,
 )
 from scaleplan.reasoner.mentions import ObjectGroup, ObjectReader, ObjectReading
-from scaleplan.reasoner.nouns import NounIndex
+from scaleplan.reasoner.nouns import SYNONYMS, NounIndex, split_camel
 from scaleplan.reasoner.reading import ClauseReading, Interpretation, Ordering
 from scaleplan.reasoner.realize import realize, unique
 from scaleplan.reasoner.similarity import Similarity, default_similarity
-from scaleplan.task import GoalState, TerminalAction
+from scaleplan.task import GoalEntry, GoalState, TerminalAction
 from scaleplan.world import knowledge
 from scaleplan.world.scene import Scene
 
@@ -102,7 +105,7 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
 
     ``scene_types`` is a :class:`Scene` or a list of type names (repeat a name to say
     the scene holds several). ``similarity`` grounds unknown words (default: string
-    similarity, then embeddings when ``scaleplan[embed]`` is installed).
+    similarity, then sentence embeddings).
     """
     text = instruction if isinstance(instruction, str) else str(instruction)
     types, counts = _scene_parts(scene_types)
@@ -113,7 +116,10 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
     notes: list[str] = []
     if len(text) > 20000:
         notes.append("instruction is very long; only its first 2000 words were read")
-    raw = _with_purposes(split_clauses(tokens))
+    frames = read_frames(text, _verb_similarity())
+    parents = _all_parents(scene_types)
+    raw = _with_purposes(_clauses([_choose_reading(f, reader, parents, notes) for f in frames]))
+    notes += [n for f in frames for n in f.notes]
     context = Discourse(parents=_parents(scene_types))
     readings: list[ClauseReading] = []
     ungrounded: list[str] = []
@@ -122,6 +128,8 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
         ungrounded += lost
         notes += said
         readings.append(reading)
+    readings = [_with_clearing(r, i, context, scene_types) for i, r in enumerate(readings)]
+    notes = [n for n in notes if not any(n.startswith(f"emptying {s}:") for s in context.moved)]
     readings = reverse_links(raw, readings)
     readings = drop_passing_picks(readings, notes)
     readings = drop_superseded_placements(readings, notes)
@@ -132,8 +140,80 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
     elif not goals and not actions:
         notes.append("nothing in the instruction could be turned into a goal")
     order = _ordering(raw, any(t in _PARALLEL_MARKS for t in tokens) or "same time" in " ".join(tokens))
-    return Interpretation(text, goals, actions, order, tuple(readings), tuple(_unique_str(ungrounded)),
-                          tuple(_unique_str(notes)))
+    lost, said = tuple(_unique_str(ungrounded)), tuple(_unique_str(notes))
+    return Interpretation(text, goals, actions, order, tuple(readings), lost, said,
+                          questions=_questions(tokens, types, goals), confidence=_confidence(goals, lost, said))
+
+
+def _confidence(goals: Sequence[GoalEntry], lost: Sequence[str], notes: Sequence[str]) -> float:
+    """1 for a reading with nothing left out and nothing guessed; less for each gap and each guess."""
+    if not goals:
+        return 0.0
+    guesses = sum(1 for n in notes if "similarity" in n or "household knowledge" in n)
+    return round(max(0.05, 1.0 - 0.25 * len(lost) - 0.1 * guesses), 2)
+
+
+def _questions(tokens: Sequence[str], types: Sequence[str], goals: Sequence[GoalEntry]) -> tuple[str, ...]:
+    """"the lamp" with a desk lamp and a floor lamp in the scene: which one was meant."""
+    present = set(types)
+    named = {g.name for g in goals} | {c for g in goals for c in g.contains}
+    asked = []
+    for word in dict.fromkeys(tokens):
+        candidates = [t for t in SYNONYMS.get(word, ()) if t in present]
+        if len(candidates) >= 2 and candidates[0] in named and not word.endswith("s"):
+            options = " or the ".join(" ".join(split_camel(t)).lower() for t in candidates)
+            asked.append(f"Which {word}: the {options}? (read as the {' '.join(split_camel(candidates[0])).lower()})")
+    return tuple(asked)
+
+
+def _all_parents(scene_types: Sequence[str] | Scene) -> frozenset[tuple[str, str]]:
+    """(object type, receptacle type) pairs where the scene has such an object in such a receptacle."""
+    if not isinstance(scene_types, Scene):
+        return frozenset()
+    return frozenset((o.object_type, scene_types.get(o.parent).object_type) for o in scene_types.objects
+                     if o.parent is not None and scene_types.has(o.parent))
+
+
+def _choose_reading(frame: Frame, reader: ObjectReader, parents: frozenset[tuple[str, str]],
+                    notes: list[str]) -> Frame:
+    """"put the book on the shelf in the drawer": the shelf is where the book is when the scene says so."""
+    if frame.ambiguous is None:
+        return frame
+    thing, preposition, landmark = frame.ambiguous
+    things = {t for g in reader.read(thing.split()).groups for t in g.items}
+    places = {t for g in reader.read(landmark.split()).groups for t in g.items}
+    if any((a, b) in parents for a in things for b in places):
+        notes.append(f"'{thing} {preposition} the {landmark}' picks out the {thing}: the scene has it there")
+        return replace(frame, tokens=frame.alternative, locatives=(*frame.locatives, frame.ambiguous))
+    return frame
+
+
+def _clauses(frames: Sequence[Frame]) -> list[RawClause]:
+    """Frames as the clause reader's clauses; a frame the parse left with a gapped second placement
+    ("put the statue on the shelf and the watch in the box") is split by the word-level rules."""
+    out: list[RawClause] = []
+    for frame in frames:
+        pieces = split_clauses(frame.tokens) if not frame.negated else [RawClause(frame.tokens, Link.START)]
+        for k, piece in enumerate(pieces):
+            link = frame.link if k == 0 else piece.link
+            out.append(RawClause(piece.tokens, Link.START if not out else
+                                 (Link.UNORDERED if link == Link.START else link),
+                                 frame.parallel or piece.parallel_marked))
+    return out
+
+
+def _with_clearing(reading: ClauseReading, position: int, context: Discourse,
+                   scene_types: Sequence[str] | Scene) -> ClauseReading:
+    """A cleared surface: move each thing on it to the place named, else to where it belongs."""
+    if position not in context.cleared or not isinstance(scene_types, Scene):
+        return reading
+    surface, destination = context.cleared[position]
+    moves = relocations(surface, scene_types, destination)
+    goals = reading.goals
+    if destination is not None and moves:
+        goals = (*goals, GoalEntry(destination, tuple(a.args[0] for a in moves if a.args[1] == destination)))
+    context.moved.update({surface} if moves else set())
+    return replace(reading, goals=goals, actions=(*reading.actions, *moves))
 
 
 def _unique_str(items: Sequence[str]) -> list[str]:
@@ -214,6 +294,14 @@ def _without(group: ObjectGroup, excluded: frozenset[str]) -> ObjectGroup:
     return replace(group, items=items, num=num, holding=tuple(t for t in group.holding if t not in excluded))
 
 
+_CLEARING = frozenset({Intent.EMPTY, Intent.PICK, Intent.PUT, Intent.TRASH})
+_UNIVERSAL = frozenset({"everything", "all", "stuff", "things", "whatever", "anything", "clutter", "mess", "junk"})
+
+
+def groups_exist(objects: ObjectReading) -> bool:
+    return bool(objects.groups and objects.groups[0].items)
+
+
 _HANG_VERBS = frozenset({"hang", "hangs"})
 _HOLDER_WORDS = frozenset({"holder", "hanger", "rack", "rail", "hook", "dispenser", "stand"})
 
@@ -281,11 +369,18 @@ def _read_clause(clause: RawClause, position: int, reader: ObjectReader, present
     explicit_cold = any(t in _COLD_WORDS for t in rest)
     objects_part, destination_part, preposition = _split_at(rest, DESTINATION_WORDS | SOURCE_WORDS)
     source = preposition in SOURCE_WORDS or preposition in ("out of", "away from")
+    source_part: list[str] = []
     if source:  # "take the apple out of the fridge (and put it ...)": where it comes from is not a goal
-        _, destination_part, preposition = _split_at(destination_part, DESTINATION_WORDS)
+        source_part, destination_part, preposition = _split_at(destination_part, DESTINATION_WORDS)
         if preposition is None:
             destination_part = []
     objects = reader.read(objects_part)
+    clearing = False
+    if source_part and (intent in _CLEARING or intent is None) and not objects.groups and \
+            (intent == Intent.EMPTY or any(t in _UNIVERSAL for t in objects_part)):
+        area = reader.read(source_part)  # "clear everything off the desk": the desk is what is emptied
+        if area.groups:
+            objects, intent, clearing = area, Intent.EMPTY, True
     lost += list(objects.unknown)
     notes += list(objects.notes)
     if preposition is not None and not source and not destination_part:
@@ -316,6 +411,11 @@ def _read_clause(clause: RawClause, position: int, reader: ObjectReader, present
             lost.append(f"{preposition} {landmark} (not a receptacle; the scene does not say what it stands on)")
         else:
             notes.append(f"'{preposition} {landmark}': on the {destination} the {landmark} stands on")
+    if intent == Intent.EMPTY and groups_exist(objects):
+        clearing = True
+    if clearing:  # the surface ends empty; its things go to the place named, if any
+        context.cleared[position] = (objects.groups[0].items[0], destination)
+        destination, near = None, False
     states = list(objects.states) + destination_states
     if intent is None and verb is not None:
         lost.append(verb)

@@ -75,7 +75,8 @@ VERBS: Mapping[str, Intent] = MappingProxyType(
         **dict.fromkeys(_words("close closes closing shut shuts lock"), Intent.CLOSE),
         **dict.fromkeys(_words("break breaks smash smashes shatter shatters crack cracks destroy"), Intent.BREAK),
         **dict.fromkeys(_words("fill fills filling refill water"), Intent.FILL),
-        **dict.fromkeys(_words("empty empties emptying clear clears unload declutter"), Intent.EMPTY),
+        **dict.fromkeys(_words("empty empties emptying clear clears unload declutter tidy tidies"), Intent.EMPTY),
+        **dict.fromkeys(_words("ignite ignites"), Intent.SWITCH_ON),
         **dict.fromkeys(_words("grab grabs hold holds get fetch retrieve lift collect"), Intent.PICK),
         **dict.fromkeys(_words("drop drops release"), Intent.DROP),
         **dict.fromkeys(_words("throw throws hurl"), Intent.THROW),
@@ -114,6 +115,13 @@ PHRASAL: Mapping[tuple[str, str], Intent] = MappingProxyType(
         ("set", "down"): Intent.DROP,
         ("close", "up"): Intent.CLOSE,
         ("open", "up"): Intent.OPEN,
+        ("tidy", "up"): Intent.EMPTY,
+        ("clear", "off"): Intent.EMPTY,
+        ("clear", "out"): Intent.EMPTY,
+        ("clear", "up"): Intent.EMPTY,
+        ("fish", "out"): Intent.PICK,
+        ("blow", "out"): Intent.SWITCH_OFF,
+        ("put", "out"): Intent.SWITCH_OFF,
     }
 )
 
@@ -138,7 +146,8 @@ STATE_WORDS: Mapping[str, str] = MappingProxyType(
         "cooked": "COOKED", "fried": "COOKED", "boiled": "COOKED", "toasted": "COOKED",
         "hot": "HOT", "warm": "HOT", "heated": "HOT", "cold": "COLD", "chilled": "COLD", "cool": "COLD",
         "frozen": "COLD", "broken": "BROKEN", "smashed": "BROKEN", "filled": "FILLED", "full": "FILLED",
-        "empty": "EMPTY", "emptied": "EMPTY",
+        "empty": "EMPTY", "emptied": "EMPTY", "bare": "EMPTY", "cleared": "EMPTY", "lit": "ON", "running": "ON",
+        "lighted": "ON", "unlit": "OFF", "dark": "OFF",
     }
 )
 

@@ -40,6 +40,15 @@ class Interpretation:
     clauses: tuple[ClauseReading, ...]
     ungrounded: tuple[str, ...]
     notes: tuple[str, ...]
+    questions: tuple[str, ...] = ()
+    """What a person would ask where the reader had to choose ("Which lamp: the desk lamp or the floor lamp?")."""
+    confidence: float = 1.0
+    """How sure the reading is, in [0, 1]: lower for each part not understood and each guess by similarity."""
+
+    @property
+    def partial(self) -> bool:
+        """Whether part of the instruction was not understood (``ungrounded`` is not empty)."""
+        return bool(self.ungrounded)
 
     @property
     def grounded(self) -> bool:

@@ -1,0 +1,73 @@
+# How the frame builder reads the parse tree: general English, not taken from any benchmark.
+# Each list is one kind of word; reasoner/frames.py holds the mechanism.
+
+# Verbs that wrap the real request ("I want you to ...", "could you try to ..."): when they govern
+# another verb, that verb is the request; on their own ("I want tea") they are a wish.
+wrappers: [want, need, like, love, wish, try, help, mind, remember, forget, ask, tell, let, go, come, hope,
+           prefer, expect, plan, intend, would, should, able, manage, bother, start, begin, continue, keep on]
+
+# Light verbs: "give the mug a scrub", "have a go at the dishes", "do a wipe of the counter",
+# "take a knife to the bread". With an action noun as object they mean that action.
+light_verbs: [give, have, do, take, get, make]
+
+# Nouns that name an action, as objects of a light verb: noun -> the verb it stands for.
+action_nouns:
+  scrub: scrub
+  wash: wash
+  rinse: rinse
+  clean: clean
+  wipe: wipe
+  wipedown: wipe
+  polish: clean
+  scour: scrub
+  soak: wash
+  chop: chop
+  slice: slice
+  cut: cut
+  dice: dice
+  toast: toast
+  heat: heat
+  warm: warm
+  chill: chill
+  zap: heat
+  microwave: microwave
+  boil: boil
+  fry: fry
+  cook: cook
+  tidy: clear
+  clear: clear
+  smash: smash
+  push: push
+  pull: pull
+  shove: push
+  tug: pull
+
+# Verbs that are also common nouns, read as verbs only where the parse says so ("light the candle"
+# but "the light"): verb -> the verb the clause reader knows.
+verb_synonyms:
+  light: ignite
+  bin: trash
+  fridge: refrigerate
+  microwave: microwave
+  make: make
+
+# Verbs of putting something somewhere: with a place ("drop the keys into the bowl",
+# "pop the bread in the toaster") they are a placement, whatever they mean alone.
+placing_verbs: [drop, throw, toss, chuck, pop, stick, shove, slip, tuck, bung, plonk, plop, dump, stuff, slide,
+                push, get, send, hang, rest, sit, stand, lean, line, pack, lay, set, leave, return, park, load]
+
+# Prepositions (one or two words) naming where something goes.
+goal_prepositions: [in, into, inside, "on", onto, upon, to, under, beneath, underneath, atop, within, beside, near,
+                    by, next to, behind, in front of, on top of, inside of, close to, over]
+# Prepositions naming where something comes from (not a goal).
+source_prepositions: [from, "off", out of, away from, out]
+
+# Order words, by what they say about the clause they stand in.
+sequential: [then, afterwards, afterward, next, finally, lastly, later, subsequently, eventually, after that,
+             after this, once done, when done, once finished, when finished, second, secondly, third, thirdly]
+first: [first, firstly, first of all, to start, to begin, begin by, start by]
+parallel: [while, whilst, meanwhile, simultaneously, concurrently, at the same time, in parallel, parallelly,
+           in the meantime, together]
+# Subordinators: "after/once/when X, Y" puts X first; "before X, Y" puts Y first; "until X" likewise.
+marks_first: [after, once, when, as soon as]
+marks_later: [before, until, till]

@@ -1,0 +1,424 @@
+"""Frames from the dependency parse: one per request the instruction makes.
+
+A frame is a predicate with the words it governs. The parse decides what belongs to which
+predicate (so "rinse the bowl and the plate, then stack them" is two frames whatever the verbs
+are), and the frame builder then reads, from the tree:
+
+* **order** - "then/next/finally/afterwards" (sequential), "while/meanwhile" (parallel), the
+  subordinators "after/once/when X" (X first) and "before/until X" (X later), purpose "to X";
+* **negation** - a negated predicate is a constraint, not a request;
+* **light verbs** - "give the mug a scrub" is "scrub the mug" (``action_nouns`` in the data);
+* **placing verbs** - "drop the keys into the bowl", "pop the bread in the toaster": with a goal
+  place, a verb of putting means a placement, whatever it means alone;
+* **unknown verbs** - a verb the vocabulary does not know is a placement when it has a goal place,
+  else it is matched to the nearest known verb (string, then embedding similarity);
+* **locatives** - "the book on the bed", "the mug that is by the sink": a place that picks out an
+  object, not where it goes. It is taken out of the clause and kept as the frame's ``locatives``.
+
+The frame's words (``tokens``) are what the clause reader (:mod:`scaleplan.reasoner.interpret`)
+grounds; the vocabulary is in ``reasoner/data/frames.yaml``.
+
+>>> [(f.link.value, " ".join(f.tokens)) for f in read_frames("Give the mug a scrub, then pop it in the sink.")]
+[('start', 'scrub the mug'), ('sequential', 'put it in the sink')]
+>>> f = read_frames("Put the book that is on the bed into the drawer")[0]
+>>> " ".join(f.tokens), f.locatives
+('put the book into the drawer', (('book', 'on', 'bed'),))
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
+from functools import cache
+from importlib import resources
+from typing import Any
+
+import yaml
+
+from scaleplan.reasoner.clauses import Link, tokenize, verb_lemma
+from scaleplan.reasoner.lexicon import PHRASAL, PHRASAL_ONLY, STATE_WORDS, VERBS, Intent
+from scaleplan.reasoner.parse import parse_sentences
+
+#: Dependency labels a predicate can have in an instruction.
+_CLAUSAL = frozenset({"ROOT", "conj", "dep", "advcl", "xcomp", "ccomp", "pcomp", "parataxis"})
+#: Labels the small model gives an imperative it mistakes for a noun ("Slice lettuce ...").
+_MISTAGGED = frozenset({"compound", "nmod", "npadvmod", "amod", "nsubj", "appos", "dobj"})
+_START_WORDS = frozenset({"and", "then", "please", "also", "now", "just", "next", "finally", "first", "kindly",
+                          ",", "but", "or", "so", "lastly", "later", "afterwards", "you"})
+_THEME_LABELS = frozenset({"dobj", "dative", "nsubjpass", "attr", "oprd", "conj", "appos", "pobj", "ROOT",
+                           "compound", "npadvmod", "nsubj"})
+
+
+@dataclass(frozen=True)
+class Vocabulary:
+    wrappers: frozenset[str]
+    light_verbs: frozenset[str]
+    action_nouns: dict[str, str]
+    verb_synonyms: dict[str, str]
+    placing_verbs: frozenset[str]
+    goal_prepositions: frozenset[str]
+    source_prepositions: frozenset[str]
+    sequential: frozenset[str]
+    first: frozenset[str]
+    parallel: frozenset[str]
+    marks_first: frozenset[str]
+    marks_later: frozenset[str]
+
+
+@cache
+def vocabulary() -> Vocabulary:
+    """The frame builder's word lists (``reasoner/data/frames.yaml``), loaded once."""
+    raw = yaml.safe_load(resources.files("scaleplan.reasoner").joinpath("data/frames.yaml").read_text("utf-8"))
+    sets = {k: frozenset(str(w).lower() for w in v) for k, v in raw.items() if isinstance(v, list)}
+    for name, words in sets.items():  # YAML reads a bare on/off/yes/no as a boolean: quote them
+        if words & {"true", "false"}:
+            raise ValueError(f"frames.yaml: list {name!r} holds a boolean; quote words like \"on\" and \"off\"")
+    return Vocabulary(action_nouns={str(k): str(v) for k, v in raw["action_nouns"].items()},
+                      verb_synonyms={str(k): str(v) for k, v in raw["verb_synonyms"].items()}, **sets)
+
+
+@dataclass(frozen=True)
+class Frame:
+    """One request: its words for the clause reader, how it is ordered, what the parse told."""
+
+    tokens: tuple[str, ...]
+    link: Link
+    parallel: bool = False
+    negated: bool = False
+    predicate: str | None = None  # the verb as read (after light-verb and placing-verb readings)
+    locatives: tuple[tuple[str, str, str], ...] = ()  # (object word, preposition, landmark words)
+    notes: tuple[str, ...] = ()
+    alternative: tuple[str, ...] = ()  # the words if ``ambiguous`` is where the object is, not where it goes
+    ambiguous: tuple[str, str, str] | None = None
+
+
+def known_verb(word: str) -> bool:
+    """Whether the vocabulary knows the word as a verb (any inflection)."""
+    vocab = vocabulary()
+    lemma = verb_lemma(word)
+    return lemma is not None or word in vocab.placing_verbs or word in vocab.light_verbs
+
+
+def _lemma(token: Any) -> str:
+    text = token.lower_
+    known = verb_lemma(text)
+    if known is not None:
+        return known
+    lemma = str(token.lemma_).lower()
+    return lemma if lemma and lemma.isalpha() else text
+
+
+def _phrase(tokens: Sequence[Any], at: int) -> tuple[str, int]:
+    """The preposition starting at position ``at`` (one or more words) and how many words it takes."""
+    vocab = vocabulary()
+    words = [t.lower_ for t in tokens[at : at + 4]]
+    for size in (4, 3, 2):
+        phrase = " ".join(words[:size])
+        if len(words) >= size and (phrase in vocab.goal_prepositions or phrase in vocab.source_prepositions):
+            return phrase, size
+    return (words[0], 1) if words else ("", 0)
+
+
+def _starts_clause(token: Any, sentence: Sequence[Any]) -> bool:
+    position = sentence.index(token)
+    before = [t for t in sentence[:position] if t.lower_ not in ("please", "kindly", "you", "just", "now", "also")]
+    return not before or before[-1].lower_ in _START_WORDS or before[-1].pos_ in ("PUNCT", "CCONJ")
+
+
+def _is_predicate(token: Any, sentence: Sequence[Any]) -> bool:
+    vocab = vocabulary()
+    if token.dep_ in ("aux", "auxpass", "prt", "det", "neg", "mark", "cc", "punct", "relcl", "acl", "prep"):
+        return False
+    lemma = _lemma(token)
+    if lemma in vocab.wrappers and any(c.dep_ in ("xcomp", "ccomp") and c.pos_ in ("VERB", "AUX") and
+                                       _lemma(c) != "be" for c in token.children):
+        return False  # "I want you to put ...": the wrapped verb is the request
+    if any(c.dep_ == "nsubj" for c in token.children) and any(c.dep_ in ("acomp", "oprd") and c.lower_ in
+                                                              STATE_WORDS for c in token.children):
+        return False  # "so it gets cold": a state said of something, part of the request before it
+    if token.pos_ == "VERB" and token.dep_ in _CLAUSAL and lemma != "be":
+        return True
+    known = lemma in VERBS or lemma in PHRASAL_ONLY or any(lemma == v for v, _ in PHRASAL) \
+        or lemma in vocab.placing_verbs
+    if known and token.dep_ in _CLAUSAL and any(c.dep_ == "nsubj" for c in token.children):
+        return True  # "while robot 2 slices the tomato"
+    return known and token.dep_ in _CLAUSAL | _MISTAGGED and _starts_clause(token, sentence)
+
+
+def _owner(token: Any, predicates: Sequence[Any], sentence: Sequence[Any]) -> Any:
+    """The predicate a token belongs to: its nearest predicate ancestor, else the one before it.
+    Order words and conjunctions just before a predicate belong to it ("..., then stack them")."""
+    if (_order_word(token) or token.lower_ in ("and", "but", ",")) and \
+            token.dep_ in ("advmod", "cc", "punct", "npadvmod", "prep"):
+        after = [p for p in predicates if 0 < p.i - token.i <= 3]
+        if after:
+            return after[0]
+    node = token
+    for _ in range(64):
+        if node in predicates:
+            return node
+        if node.head.i == node.i:
+            break
+        node = node.head
+    before = [p for p in predicates if p.i < token.i]
+    return before[-1] if before else predicates[0]
+
+
+def _subtree(token: Any) -> list[Any]:
+    return list(token.subtree)
+
+
+def read_frames(text: str, similar_verb: Callable[[str], str | None] | None = None) -> list[Frame]:
+    """The instruction's frames, in text order. ``similar_verb`` maps an unknown verb to a known one."""
+    frames: list[Frame] = []
+    for number, sentence in enumerate(parse_sentences(text)):
+        sentence = [t for t in sentence if not t.is_space]
+        if not sentence:
+            continue
+        predicates = [t for t in sentence if _is_predicate(t, sentence)]
+        if not predicates:
+            words = tuple(w for t in sentence for w in tokenize(t.text) if w not in (",", "."))
+            if words:
+                frames.append(Frame(words, Link.START if not frames else Link.UNORDERED))
+            continue
+        owned: dict[int, list[Any]] = {p.i: [] for p in predicates}
+        for token in sentence:
+            owned[_owner(token, predicates, sentence).i].append(token)
+        sentence_frames = [_frame(p, owned[p.i], predicates, similar_verb) for p in predicates]
+        frames += _order(sentence_frames, predicates, first_sentence=number == 0 and not frames)
+    return frames
+
+
+def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
+           similar_verb: Callable[[str], str | None] | None) -> Frame:
+    vocab = vocabulary()
+    notes: list[str] = []
+    drop: set[int] = set()
+    locatives: list[tuple[str, str, str]] = []
+    alternative: set[int] = set()
+    ambiguous: tuple[str, str, str] | None = None
+    lemma = _lemma(predicate)
+    verb = predicate.lower_
+    # order, negation and subordinating words are read, then left out of the words
+    negated = any(t.dep_ == "neg" or t.lower_ in ("never", "dont") for t in tokens if t.head.i == predicate.i) or \
+        any(t.lower_ in ("never",) for t in tokens)
+    for token in tokens:
+        word = token.lower_
+        if token.i == predicate.i:
+            continue
+        if _structural(token, predicate) or (token.dep_ == "prep" and token.head.i == predicate.i and
+                                             word in vocab.marks_first | vocab.marks_later and
+                                             not any(c.dep_ == "pobj" for c in token.children)):
+            drop.add(token.i)
+    # light verbs: "give the mug a scrub" -> "scrub the mug"
+    if lemma in vocab.light_verbs:
+        for child in predicate.children:
+            action = vocab.action_nouns.get(str(child.lemma_).lower())
+            if child.dep_ in ("dobj", "attr") and action is not None:
+                drop.update(t.i for t in child.subtree if t.dep_ in ("det", "amod", "advmod") or t.i == child.i)
+                notes.append(f"'{verb} ... a {child.lower_}' read as '{action}'")
+                verb, lemma = action, action
+                break
+    if lemma in vocab.verb_synonyms and predicate.pos_ == "VERB":
+        verb = lemma = vocab.verb_synonyms[lemma]
+    goal_pps = [c for c in predicate.children if c.dep_ in ("prep", "prt", "advmod") and _is_goal_prep(c)]
+    if not goal_pps:  # "put the apple in the fridge" may attach the place to the object
+        goal_pps = [c for t in tokens if t.head.i == predicate.i and t.dep_ in ("dobj", "dative")
+                    for c in t.children if c.dep_ == "prep" and _is_goal_prep(c) and _placing(lemma)]
+    # locatives: relative clauses and places on the object that are not where it goes
+    for token in tokens:
+        if token.i in drop or token.i == predicate.i or token.head.i == predicate.i:
+            continue
+        head = token.head
+        if head.dep_ not in _THEME_LABELS or head.pos_ not in ("NOUN", "PROPN", "PRON"):
+            continue
+        if token.dep_ in ("relcl", "acl") and token not in predicates:
+            place = next((c for c in token.subtree if c.dep_ == "prep" and _is_goal_prep(c)), None)
+            if place is not None or token.dep_ == "relcl":
+                places = [c for c in token.subtree if c.dep_ == "prep" and _is_goal_prep(c)]
+                keep: set[int] = set()
+                if len(places) >= 2 and not goal_pps and _placing(lemma):
+                    keep = {t.i for t in places[-1].subtree}  # "the knife that is on the counter in the drawer"
+                    goal_pps = [places[-1]]
+                drop.update(t.i for t in token.subtree if t.i not in keep)
+                if place is not None:
+                    locatives.append(_locative(head, place))
+        elif token.dep_ == "prep" and _is_goal_prep(token) and token not in goal_pps and \
+                head.dep_ != "pobj" and any(c.dep_ == "pobj" for c in token.children) and \
+                not (head.dep_ == "conj" and _placing(lemma)):  # "... and the watch in the box": a gapped place
+            drop.update(t.i for t in token.subtree)
+            locatives.append(_locative(head, token))
+    if len(goal_pps) >= 2 and _placing(lemma) and goal_pps[0].lower_ not in ("next", "beside", "near", "by",
+                                                                          "behind", "close"):
+        # "put the book on the shelf in the drawer" (the book is on the shelf) or "put the apple in the bowl
+        # on the table" (the bowl is): the scene decides, so both readings are kept
+        first = goal_pps[0]
+        theme = next((c for c in predicate.children if c.dep_ in ("dobj", "dative")), None)
+        if theme is not None and first.i < goal_pps[-1].i:
+            alternative = {t.i for t in first.subtree}
+            ambiguous = _locative(theme, first)
+    # what the verb means here
+    has_goal_place = bool(goal_pps) and not any(_phrase([c], 0)[0] in vocab.source_prepositions for c in goal_pps
+                                                if c.lower_ in ("out", "off"))
+    intent = VERBS.get(lemma)
+    if has_goal_place and (lemma in vocab.placing_verbs or intent is None) and lemma not in PHRASAL_ONLY and \
+            intent not in (Intent.PUT, Intent.TRASH, Intent.CHILL, Intent.HEAT, Intent.COOK, Intent.TOAST,
+                           Intent.FILL, Intent.WASH, Intent.SLICE) and not _phrasal(predicate, lemma):
+        notes.append(f"'{predicate.lower_}' with a place read as 'put'")
+        verb = "put"
+    elif intent is None and not _phrasal(predicate, lemma) and lemma not in vocab.light_verbs \
+            and lemma not in vocab.wrappers and similar_verb is not None:
+        nearest = similar_verb(lemma)
+        if nearest is not None and nearest != lemma:
+            notes.append(f"'{predicate.lower_}' read as '{nearest}' by similarity")
+            verb = nearest
+    words = _words(tokens, drop, predicate, verb, negated)
+    other = _words(tokens, drop | alternative, predicate, verb, negated) if ambiguous else ()
+    return Frame(words, Link.UNORDERED, negated=negated, predicate=verb, locatives=tuple(locatives),
+                 notes=tuple(notes), alternative=other, ambiguous=ambiguous)
+
+
+def _words(tokens: Sequence[Any], drop: set[int], predicate: Any, verb: str, negated: bool) -> tuple[str, ...]:
+    words: list[str] = []
+    for token in sorted(tokens, key=lambda t: t.i):
+        if token.i in drop:
+            continue
+        words += [verb] if token.i == predicate.i else [w for w in tokenize(token.text) if w not in (",", ".")]
+    if negated and words:
+        words = ["dont", *[w for w in words if w not in ("not", "dont", "never", "n", "t")]]
+    return tuple(words)
+
+
+#: Adverbs of direction that say nothing about the goal ("bring the CD over", "put it back").
+_IDLE_ADVERBS = frozenset({"over", "back", "along", "around", "round", "here", "there"})
+
+
+def _structural(token: Any, predicate: Any) -> bool:
+    """Punctuation, negation, subordinators, "do"-support, order words, idle adverbs: read, not grounded."""
+    word = token.lower_
+    return (token.dep_ in ("punct", "neg", "mark") or (token.dep_ == "aux" and word in ("do", "did", "does"))
+            or (token.dep_ == "cc" and token.i < predicate.i)
+            or (token.dep_ in ("advmod", "npadvmod", "cc") and _order_word(token))
+            or (token.dep_ in ("advmod", "prt") and word in _IDLE_ADVERBS and token.head.i == predicate.i))
+
+
+def _order_word(token: Any) -> bool:
+    """"then", "next", "finally", "meanwhile" as order words ("next to the salt" is a place)."""
+    vocab = vocabulary()
+    word = token.lower_
+    if token.i + 1 < len(token.doc) and token.nbor().lower_ == "to":
+        return False
+    return word in vocab.sequential or word in vocab.first or word in vocab.parallel
+
+
+def _phrasal(predicate: Any, lemma: str) -> bool:
+    """"turn it off", "get rid of": the verb with a particle (or a light verb before it) is one idiom."""
+    return any((lemma, c.lower_) in PHRASAL for c in predicate.children if c.dep_ in ("prt", "prep", "advmod")) or \
+        any((c.lower_, lemma) in PHRASAL for c in predicate.children if c.dep_ in ("aux", "auxpass"))
+
+
+def _placing(lemma: str) -> bool:
+    return lemma in vocabulary().placing_verbs or VERBS.get(lemma) in (Intent.PUT, Intent.TRASH, Intent.PICK,
+                                                                       Intent.DROP, Intent.THROW, None)
+
+
+def _is_goal_prep(token: Any) -> bool:
+    vocab = vocabulary()
+    word = token.lower_
+    if word in ("next", "close", "front", "top") or word in vocab.goal_prepositions:
+        return word not in ("to",) or any(c.dep_ == "pobj" for c in token.children)
+    return False
+
+
+def _locative(head: Any, prep: Any) -> tuple[str, str, str]:
+    landmark = " ".join(t.lower_ for t in prep.subtree if t.i != prep.i and t.dep_ not in ("det", "prep"))
+    return head.lower_, prep.lower_, landmark
+
+
+def _order(frames: list[Frame], predicates: Sequence[Any], first_sentence: bool) -> list[Frame]:
+    """Each frame's link to the frame before it, from order words, subordinators and purposes."""
+    vocab = vocabulary()
+    links = [Link.UNORDERED] * len(frames)
+    parallel = [False] * len(frames)
+    for k, predicate in enumerate(predicates):
+        words = {t.lower_ for t in predicate.children} | {" ".join((t.lower_, t.nbor().lower_))
+                                                           for t in predicate.children if t.i + 1 < len(t.doc)}
+        before_words = _words_before(predicate)
+        if words & vocab.sequential or before_words & vocab.sequential:
+            links[k] = Link.SEQUENTIAL
+        if words & vocab.parallel or before_words & vocab.parallel:
+            links[k] = Link.PARALLEL
+            parallel[k] = True
+        mark = _subordinator(predicate)
+        head = predicate.head if predicate.dep_ in ("advcl", "pcomp", "xcomp") else None
+        while head is not None and head not in predicates and head.head.i != head.i:
+            head = head.head
+        if head in predicates and head.i != predicate.i:
+            h = list(predicates).index(head)
+            if mark in vocab.marks_first:
+                if k > h:
+                    links[k] = Link.BEFORE_PREVIOUS  # "put it away after washing it"
+                else:
+                    links[h] = Link.SEQUENTIAL  # "after washing it, put it away"
+            elif mark in vocab.marks_later:
+                if k > h:
+                    links[k] = Link.SEQUENTIAL  # "wash it before putting it away"
+                else:
+                    links[h] = Link.BEFORE_PREVIOUS  # "before you leave, switch off the light"
+            elif mark in vocab.parallel:
+                links[k], parallel[k] = Link.PARALLEL, True
+            elif any(c.dep_ == "aux" and c.lower_ == "to" for c in predicate.children) and k > h:
+                links[k] = Link.SEQUENTIAL  # a purpose: "put the apple in the fridge to chill it"
+    out = []
+    for k, frame in enumerate(frames):
+        link = Link.START if k == 0 and first_sentence else links[k]
+        out.append(replace(frame, link=link, parallel=parallel[k]))
+    return out
+
+
+def _words_before(predicate: Any) -> set[str]:
+    """Order words just before the predicate ("..., then put", "and finally turn")."""
+    doc = predicate.doc
+    words = [doc[i].lower_ for i in range(max(1, predicate.i - 3), predicate.i)]
+    return set(words) | {" ".join(words[i : i + 2]) for i in range(len(words) - 1)}
+
+
+def _subordinator(predicate: Any) -> str | None:
+    for child in predicate.children:
+        if child.dep_ == "mark" or (child.dep_ == "advmod" and child.lower_ in ("when", "once", "while")):
+            return str(child.lower_)
+    if predicate.dep_ == "pcomp":
+        return str(predicate.head.lower_)  # "after washing it"
+    return None
+
+
+#: Below these scores an unknown verb stays unknown (calibrated on our own sentences:
+#: docs/offline-reasoner.md, "Unknown words").
+VERB_STRING_THRESHOLD = 0.8
+VERB_EMBEDDING_THRESHOLD = 0.68
+
+
+def verb_similarity() -> Callable[[str], str | None]:
+    """Unknown verb -> the nearest verb the vocabulary knows: misspellings by string similarity,
+    other words by embedding similarity (when the embedding model is installed)."""
+    from scaleplan.reasoner import embeddings
+    from scaleplan.reasoner.similarity import string_score
+
+    verbs = tuple(sorted(v for v in VERBS if len(v) > 2 and not v.endswith("ing") and not v.endswith("ed")
+                         and not (v.endswith("s") and (v[:-1] in VERBS or v[:-2] in VERBS))))
+
+    def nearest(word: str) -> str | None:
+        word = word[:40]
+        if len(word) < 3 or not word.isalpha():
+            return None
+        best = max(verbs, key=lambda v: (string_score(word, v), v))
+        if string_score(word, best) >= VERB_STRING_THRESHOLD:
+            return best
+        if not embeddings.available():
+            return None
+        vectors = embeddings.embed((f"to {word}", *(f"to {v}" for v in verbs)))
+        scores = vectors[1:] @ vectors[0]
+        k = int(scores.argmax())
+        return verbs[k] if float(scores[k]) >= VERB_EMBEDDING_THRESHOLD else None
+
+    return nearest
