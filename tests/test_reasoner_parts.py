@@ -59,8 +59,8 @@ def test_synonyms_and_categories_name_known_types() -> None:
 
 
 def test_synonym_prefers_the_first_type_present() -> None:
-    assert NounIndex(("DiningTable", "SideTable")).mentions(["table"])[0].types == ("DiningTable",)
-    assert NounIndex(("SideTable", "Desk")).mentions(["table"])[0].types == ("SideTable",)
+    assert NounIndex(("DiningTable", "SideTable")).mentions(["table"])[0].types == ("DiningTable", "SideTable")
+    assert NounIndex(("SideTable", "Desk")).mentions(["table"])[0].types[0] == "SideTable"
     assert NounIndex(("Apple",)).mentions(["table"]) == []
 
 

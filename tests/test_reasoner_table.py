@@ -246,7 +246,8 @@ TABLE: list[tuple[str, str, list[str], list[str]]] = [
      ["CleanObject(Apple)", "PutObject(Apple, Plate)"]),
     (K, "Turn off the coffee maker", ["CoffeeMachine=OFF"], ["SwitchOff(CoffeeMachine)"]),
     (K, "Clear the counter", ["CounterTop=EMPTY"],  # each thing on it goes where it belongs (data/homes.yaml)
-     ["PutObject(Pot, StoveBurner)", "PutObject(Knife, Drawer)", "PutObject(Lettuce, Fridge)",
+     ["PutObject(Pot, StoveBurner)", "PutObject(Knife, Drawer)", "PutObject(Bread, Cabinet)",
+      "PutObject(Lettuce, Fridge)",
       "PutObject(Tomato, Fridge)", "PutObject(Potato, Fridge)", "PutObject(Apple, Fridge)", "PutObject(Mug, Cabinet)",
       "PutObject(Bowl, Cabinet)", "PutObject(SaltShaker, Cabinet)", "PutObject(PepperShaker, Cabinet)"]),
     (L, "Lay the newspaper on the coffee table and turn on the TV", ["CoffeeTable<Newspaper", "Television=ON"],

@@ -8,7 +8,7 @@ actions are left to the planner.
 
 >>> from scaleplan.world.library import load_scene
 >>> kitchen = load_scene("kitchen")
->>> moves = relocations("CounterTop", kitchen, None)
+>>> moves, homeless = relocations("CounterTop", kitchen, None)
 >>> all(a.skill == "PutObject" and a.args[1] != "CounterTop" for a in moves), len(moves) > 0
 (True, True)
 """
@@ -47,21 +47,26 @@ def objects_on(surface: str, scene: Scene) -> list[str]:
 
 
 def home_for(item: str, surface: str, present: frozenset[str]) -> str | None:
-    """Where ``item`` usually goes, other than ``surface``, among the scene's receptacle types."""
+    """Where ``item`` usually goes, other than ``surface``, among the scene's receptacle types: its usual
+    homes first, then the fallback list, allowed without forceAction first, then with it."""
     homes, fallback = _homes()
-    for place in (*homes.get(item, ()), *fallback):
-        if place != surface and place in present and knowledge.can_place(item, place, force=False):
-            return place
+    for force in (False, True):
+        for place in (*homes.get(item, ()), *fallback):
+            if place != surface and place in present and knowledge.can_place(item, place, force=force):
+                return place
     return None
 
 
-def relocations(surface: str, scene: Scene, destination: str | None) -> tuple[TerminalAction, ...]:
-    """PutObject actions that leave ``surface`` empty (to ``destination`` when the instruction names one)."""
+def relocations(surface: str, scene: Scene, destination: str | None) -> tuple[tuple[TerminalAction, ...], list[str]]:
+    """PutObject actions that leave ``surface`` empty (to ``destination`` when the instruction names one),
+    and the things that have nowhere to go."""
     present = frozenset(o.object_type for o in scene.objects)
-    actions = []
+    actions, homeless = [], []
     for item in objects_on(surface, scene):
         place = destination if destination is not None and knowledge.can_place(item, destination, force=True) \
             else home_for(item, surface, present)
-        if place is not None:
+        if place is None:
+            homeless.append(item)
+        else:
             actions.append(TerminalAction("PutObject", (item, place)))
-    return tuple(actions)
+    return tuple(actions), homeless

@@ -40,6 +40,7 @@ class Discourse:
     last_destination: str | None = None
     cleared: dict[int, tuple[str, str | None]] = field(default_factory=dict)  # clause -> (surface, where to)
     moved: set[str] = field(default_factory=set)  # surfaces whose things were given a place
+    homeless: list[str] = field(default_factory=list)  # things on a cleared surface with nowhere to go
 
 
 def reverse_links(raw: Sequence[RawClause], readings: list[ClauseReading]) -> list[ClauseReading]:
@@ -76,6 +77,9 @@ def resolve_pronoun(intent: Intent | None, context: Discourse, present: frozense
     if flag is None and intent in _PLACING:
         flag = "pickupable"
     candidates = [t for t in context.last_objects if conv.has_flag(t, flag or "")]
+    if intent in (Intent.OPEN, Intent.CLOSE) and context.last_destination is not None and \
+            conv.has_flag(context.last_destination, "openable"):
+        candidates = [context.last_destination]  # "... into the box and close it": the box
     if not candidates:
         candidates = next(([t] for t in reversed(context.history) if conv.has_flag(t, flag or "")), [])
     if not candidates:

@@ -27,6 +27,7 @@ grounds; the vocabulary is in ``reasoner/data/frames.yaml``.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from functools import cache
@@ -55,7 +56,10 @@ class Vocabulary:
     light_verbs: frozenset[str]
     action_nouns: dict[str, str]
     verb_synonyms: dict[str, str]
+    informal: dict[str, str]
     placing_verbs: frozenset[str]
+    subject_placing: frozenset[str]
+    politeness: frozenset[str]
     goal_prepositions: frozenset[str]
     source_prepositions: frozenset[str]
     sequential: frozenset[str]
@@ -70,10 +74,14 @@ def vocabulary() -> Vocabulary:
     """The frame builder's word lists (``reasoner/data/frames.yaml``), loaded once."""
     raw = yaml.safe_load(resources.files("scaleplan.reasoner").joinpath("data/frames.yaml").read_text("utf-8"))
     sets = {k: frozenset(str(w).lower() for w in v) for k, v in raw.items() if isinstance(v, list)}
+    for name in ("informal", "action_nouns", "verb_synonyms"):
+        if any(isinstance(v, bool) or isinstance(k, bool) for k, v in raw[name].items()):
+            raise ValueError(f"frames.yaml: {name!r} holds a boolean; quote words like \"on\" and \"off\"")
     for name, words in sets.items():  # YAML reads a bare on/off/yes/no as a boolean: quote them
         if words & {"true", "false"}:
             raise ValueError(f"frames.yaml: list {name!r} holds a boolean; quote words like \"on\" and \"off\"")
     return Vocabulary(action_nouns={str(k): str(v) for k, v in raw["action_nouns"].items()},
+                      informal={str(k): str(v) for k, v in raw["informal"].items()},
                       verb_synonyms={str(k): str(v) for k, v in raw["verb_synonyms"].items()}, **sets)
 
 
@@ -130,12 +138,17 @@ def _is_predicate(token: Any, sentence: Sequence[Any]) -> bool:
     if token.dep_ in ("aux", "auxpass", "prt", "det", "neg", "mark", "cc", "punct", "relcl", "acl", "prep"):
         return False
     lemma = _lemma(token)
+    if lemma == "make" and any(c.lower_ == "sure" for c in token.children) and \
+            any(c.dep_ == "ccomp" for c in token.children):
+        return False  # "make sure the laptop isn't left open": what follows is the request
     if lemma in vocab.wrappers and any(c.dep_ in ("xcomp", "ccomp") and c.pos_ in ("VERB", "AUX") and
                                        _lemma(c) != "be" for c in token.children):
         return False  # "I want you to put ...": the wrapped verb is the request
     if any(c.dep_ == "nsubj" for c in token.children) and any(c.dep_ in ("acomp", "oprd") and c.lower_ in
                                                               STATE_WORDS for c in token.children):
         return False  # "so it gets cold": a state said of something, part of the request before it
+    if token.dep_ == "conj" and token.head.pos_ in ("NOUN", "PROPN") and not known_verb(lemma):
+        return False  # "the pen and pencil": a noun the tagger took for a verb
     if token.pos_ == "VERB" and token.dep_ in _CLAUSAL and lemma != "be":
         return True
     known = lemma in VERBS or lemma in PHRASAL_ONLY or any(lemma == v for v, _ in PHRASAL) \
@@ -168,10 +181,19 @@ def _subtree(token: Any) -> list[Any]:
     return list(token.subtree)
 
 
+_WORD = re.compile(r"[A-Za-z0-9&']+")
+
+
+def normalise(text: str) -> str:
+    """Text-speak and informal spellings as ordinary words ("cn u shut the lappy pls")."""
+    informal = vocabulary().informal
+    return _WORD.sub(lambda m: informal.get(m.group(0).lower(), m.group(0)), text)
+
+
 def read_frames(text: str, similar_verb: Callable[[str], str | None] | None = None) -> list[Frame]:
     """The instruction's frames, in text order. ``similar_verb`` maps an unknown verb to a known one."""
     frames: list[Frame] = []
-    for number, sentence in enumerate(parse_sentences(text)):
+    for number, sentence in enumerate(parse_sentences(normalise(text))):
         sentence = [t for t in sentence if not t.is_space]
         if not sentence:
             continue
@@ -210,6 +232,16 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
                                              word in vocab.marks_first | vocab.marks_later and
                                              not any(c.dep_ == "pobj" for c in token.children)):
             drop.add(token.i)
+    # "once it's there, switch it on", "when they're clean": a condition on the state, not a request
+    waits = False
+    for child in predicate.children:
+        marks = {c.lower_ for c in child.children if c.dep_ in ("mark", "advmod")}
+        if child.dep_ == "advcl" and child not in predicates and _lemma(child) in ("be", "get", "look", "seem") \
+                and marks & (vocab.marks_first | vocab.marks_later):
+            drop.update(t.i for t in child.subtree)
+            waits = True
+    if waits:
+        notes.append("a condition on an earlier step ('once ... is ...') read as 'after it'")
     # light verbs: "give the mug a scrub" -> "scrub the mug"
     if lemma in vocab.light_verbs:
         for child in predicate.children:
@@ -219,12 +251,16 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
                 notes.append(f"'{verb} ... a {child.lower_}' read as '{action}'")
                 verb, lemma = action, action
                 break
-    if lemma in vocab.verb_synonyms and predicate.pos_ == "VERB":
+    subject = next((c for c in predicate.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+    imperative = subject is None or subject.lower_ in ("you", "u", "ya")
+    if lemma in vocab.verb_synonyms and predicate.pos_ == "VERB" and imperative:
         verb = lemma = vocab.verb_synonyms[lemma]
     goal_pps = [c for c in predicate.children if c.dep_ in ("prep", "prt", "advmod") and _is_goal_prep(c)]
     if not goal_pps:  # "put the apple in the fridge" may attach the place to the object
-        goal_pps = [c for t in tokens if t.head.i == predicate.i and t.dep_ in ("dobj", "dative")
-                    for c in t.children if c.dep_ == "prep" and _is_goal_prep(c) and _placing(lemma)]
+        themes = [t for t in tokens if t.head.i == predicate.i and t.dep_ in ("dobj", "dative")]
+        themes += [c for t in themes for c in t.conjuncts]
+        goal_pps = [c for t in themes for c in t.children if c.dep_ == "prep" and _is_goal_prep(c) and
+                    _placing(lemma)]
     # locatives: relative clauses and places on the object that are not where it goes
     for token in tokens:
         if token.i in drop or token.i == predicate.i or token.head.i == predicate.i:
@@ -272,21 +308,57 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
         if nearest is not None and nearest != lemma:
             notes.append(f"'{predicate.lower_}' read as '{nearest}' by similarity")
             verb = nearest
+    front = False
+    if lemma in vocab.subject_placing and subject is not None and subject.pos_ in ("NOUN", "PROPN", "PRON") and \
+            subject.lower_ not in ("i", "we", "you", "u") and goal_pps:
+        verb, front = "put", True  # "the cutlery goes in the drawer": put the cutlery in the drawer
+        notes.append(f"'{predicate.lower_}' with the thing as its subject read as 'put'")
+    drop |= _trailing_politeness(tokens, predicate)
     words = _words(tokens, drop, predicate, verb, negated)
+    if front:
+        words = (verb, *(w for w in words if w != verb))
     other = _words(tokens, drop | alternative, predicate, verb, negated) if ambiguous else ()
-    return Frame(words, Link.UNORDERED, negated=negated, predicate=verb, locatives=tuple(locatives),
-                 notes=tuple(notes), alternative=other, ambiguous=ambiguous)
+    return Frame(words, Link.SEQUENTIAL if waits else Link.UNORDERED, negated=negated, predicate=verb,
+                 locatives=tuple(locatives), notes=tuple(notes), alternative=other, ambiguous=ambiguous)
+
+
+#: A state word and the word for the opposite state, for "isn't left open", "don't switch it off".
+_OPPOSITE = {"open": "closed", "opened": "closed", "closed": "open", "shut": "open", "on": "off", "off": "on",
+             "running": "off", "lit": "off"}
+_KEEP = {Intent.CLOSE: "open", Intent.SWITCH_OFF: "on"}
 
 
 def _words(tokens: Sequence[Any], drop: set[int], predicate: Any, verb: str, negated: bool) -> tuple[str, ...]:
     words: list[str] = []
+    flip = False  # "make sure the laptop isn't left open": the opposite state
     for token in sorted(tokens, key=lambda t: t.i):
         if token.i in drop:
+            if token.dep_ == "neg" and token.head.i != predicate.i:
+                flip = True
+            continue
+        if flip and token.lower_ in _OPPOSITE and token.i > predicate.i:
+            words.append(_OPPOSITE[token.lower_])
+            flip = False
             continue
         words += [verb] if token.i == predicate.i else [w for w in tokenize(token.text) if w not in (",", ".")]
+    if negated and words and any(w in _OPPOSITE for w in words[1:]) and \
+            (verb_lemma(verb) or verb) in ("leave", "left", "be", "is", "get", "keep", "stay", "make", "running"):
+        flipped = [_OPPOSITE.get(w, w) for w in words
+                   if w not in ("not", "dont", "never", "n", "t") and (w != verb or w in _OPPOSITE)]
+        return ("make", *flipped)  # "the tap isn't left running": make it off
     if negated and words:
+        rest = [w for w in words if w not in ("not", "dont", "never", "n", "t", verb)]
+        intent = VERBS.get(verb_lemma(verb) or verb)
+        keep = _KEEP.get(intent) if intent is not None and _phrasal_free(words, verb) else None
+        if keep is not None:  # "don't shut the fridge": leave it open
+            return ("make", *rest, keep)
         words = ["dont", *[w for w in words if w not in ("not", "dont", "never", "n", "t")]]
     return tuple(words)
+
+
+def _phrasal_free(words: Sequence[str], verb: str) -> bool:
+    """Only a plain close/shut/switch-off verb can be kept the other way ("don't shut the door")."""
+    return not any((verb, w) in PHRASAL and PHRASAL[(verb, w)] != VERBS.get(verb) for w in words)
 
 
 #: Adverbs of direction that say nothing about the goal ("bring the CD over", "put it back").
@@ -309,6 +381,19 @@ def _order_word(token: Any) -> bool:
     if token.i + 1 < len(token.doc) and token.nbor().lower_ == "to":
         return False
     return word in vocab.sequential or word in vocab.first or word in vocab.parallel
+
+
+def _trailing_politeness(tokens: Sequence[Any], predicate: Any) -> set[int]:
+    """"..., would you?", "... for me, mate", "... thanks": words after the request that ask nothing."""
+    polite = vocabulary().politeness
+    ordered = sorted((t for t in tokens if t.i > predicate.i), key=lambda t: t.i)
+    out: set[int] = set()
+    for token in reversed(ordered):
+        if token.lower_ in polite or token.is_punct:
+            out.add(token.i)
+        else:
+            break
+    return out
 
 
 def _phrasal(predicate: Any, lemma: str) -> bool:
@@ -338,7 +423,7 @@ def _locative(head: Any, prep: Any) -> tuple[str, str, str]:
 def _order(frames: list[Frame], predicates: Sequence[Any], first_sentence: bool) -> list[Frame]:
     """Each frame's link to the frame before it, from order words, subordinators and purposes."""
     vocab = vocabulary()
-    links = [Link.UNORDERED] * len(frames)
+    links = [f.link for f in frames]
     parallel = [False] * len(frames)
     for k, predicate in enumerate(predicates):
         words = {t.lower_ for t in predicate.children} | {" ".join((t.lower_, t.nbor().lower_))
@@ -353,7 +438,7 @@ def _order(frames: list[Frame], predicates: Sequence[Any], first_sentence: bool)
         head = predicate.head if predicate.dep_ in ("advcl", "pcomp", "xcomp") else None
         while head is not None and head not in predicates and head.head.i != head.i:
             head = head.head
-        if head in predicates and head.i != predicate.i:
+        if head is not None and head in predicates and head.i != predicate.i:
             h = list(predicates).index(head)
             if mark in vocab.marks_first:
                 if k > h:

@@ -20,6 +20,7 @@ from scaleplan.reasoner import conventions as conv
 from scaleplan.reasoner.areas import relocations
 from scaleplan.reasoner.categories import known_type
 from scaleplan.reasoner.clauses import Link, RawClause, split_clauses, tokenize, verb_lemma
+from scaleplan.reasoner.commonsense import read_needs
 from scaleplan.reasoner.discourse import (
     Discourse,
     clause_after,
@@ -31,6 +32,7 @@ from scaleplan.reasoner.discourse import (
 )
 from scaleplan.reasoner.frames import Frame, read_frames
 from scaleplan.reasoner.frames import verb_similarity as _verb_similarity
+from scaleplan.reasoner.goal_actions import actions_for_goals
 from scaleplan.reasoner.lexicon import (
     DESTINATION_WORDS,
     NEAR_WORDS,
@@ -122,14 +124,18 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
     notes += [n for f in frames for n in f.notes]
     context = Discourse(parents=_parents(scene_types))
     readings: list[ClauseReading] = []
-    ungrounded: list[str] = []
+    lost_by_clause: list[list[str]] = []
     for raw_clause in raw:
         reading, lost, said = _read_clause(raw_clause, len(readings), reader, present, context)
-        ungrounded += lost
         notes += said
         readings.append(reading)
+        lost_by_clause.append(lost)
+    readings = _with_needs(text, readings, lost_by_clause, scene_types, present, notes)
+    ungrounded = [w for lost in lost_by_clause for w in lost]
     readings = [_with_clearing(r, i, context, scene_types) for i, r in enumerate(readings)]
+    readings = _placed_once(readings, context)
     notes = [n for n in notes if not any(n.startswith(f"emptying {s}:") for s in context.moved)]
+    ungrounded += [f"nowhere to put the {t} from the cleared surface" for t in context.homeless]
     readings = reverse_links(raw, readings)
     readings = drop_passing_picks(readings, notes)
     readings = drop_superseded_placements(readings, notes)
@@ -140,16 +146,17 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
     elif not goals and not actions:
         notes.append("nothing in the instruction could be turned into a goal")
     order = _ordering(raw, any(t in _PARALLEL_MARKS for t in tokens) or "same time" in " ".join(tokens))
-    lost, said = tuple(_unique_str(ungrounded)), tuple(_unique_str(notes))
-    return Interpretation(text, goals, actions, order, tuple(readings), lost, said,
-                          questions=_questions(tokens, types, goals), confidence=_confidence(goals, lost, said))
+    not_understood, remarks = tuple(_unique_str(ungrounded)), tuple(_unique_str(notes))
+    return Interpretation(text, goals, actions, order, tuple(readings), not_understood, remarks,
+                          questions=_questions(tokens, types, goals),
+                          confidence=_confidence(goals, not_understood, remarks))
 
 
 def _confidence(goals: Sequence[GoalEntry], lost: Sequence[str], notes: Sequence[str]) -> float:
     """1 for a reading with nothing left out and nothing guessed; less for each gap and each guess."""
     if not goals:
         return 0.0
-    guesses = sum(1 for n in notes if "similarity" in n or "household knowledge" in n)
+    guesses = sum(1 for n in notes if "similarity" in n) + 2 * sum(1 for n in notes if "household knowledge" in n)
     return round(max(0.05, 1.0 - 0.25 * len(lost) - 0.1 * guesses), 2)
 
 
@@ -202,18 +209,68 @@ def _clauses(frames: Sequence[Frame]) -> list[RawClause]:
     return out
 
 
+def _with_needs(text: str, readings: list[ClauseReading], lost: list[list[str]], scene_types: Sequence[str] | Scene,
+                present: frozenset[str], notes: list[str]) -> list[ClauseReading]:
+    """Wishes and situations ("I'm off to bed", "guests at eight"): goals from household knowledge.
+
+    A clause that asked for nothing is read against the knowledge; when no clause asked for anything,
+    the whole instruction is. What the knowledge explains is no longer counted as not understood."""
+    readings = list(readings)
+    empty = [i for i, r in enumerate(readings) if not r.goals and not r.actions and r.intent is None]
+    if not empty:
+        return readings
+    whole = len(empty) == len(readings) or not any(r.goals or r.actions for r in readings)
+    if whole:
+        empty = list(range(len(readings)))
+    targets = [(empty, text)] if whole else [([i], readings[i].text) for i in empty]
+    for clauses, words in targets:
+        needs = read_needs(words, scene_types)
+        if not needs:
+            continue
+        best = needs[0].score
+        chosen = [n for n in needs if n.score >= best - 0.05 and n.goals]
+        goals = unique(g for n in chosen for g in n.goals)
+        if not goals:
+            continue
+        for need in chosen:
+            notes.append(f"household knowledge: '{need.need}' ({need.score:.2f}, from {', '.join(need.cues)}): "
+                         + "; ".join(str(g) for g in need.goals))
+        first = clauses[0]
+        readings[first] = replace(readings[first], intent="need", goals=goals,
+                                  actions=actions_for_goals(goals, present))
+        for i in clauses:
+            lost[i] = []
+    return readings
+
+
 def _with_clearing(reading: ClauseReading, position: int, context: Discourse,
                    scene_types: Sequence[str] | Scene) -> ClauseReading:
     """A cleared surface: move each thing on it to the place named, else to where it belongs."""
     if position not in context.cleared or not isinstance(scene_types, Scene):
         return reading
     surface, destination = context.cleared[position]
-    moves = relocations(surface, scene_types, destination)
+    moves, homeless = relocations(surface, scene_types, destination)
+    if homeless:
+        context.homeless += homeless
     goals = reading.goals
     if destination is not None and moves:
         goals = (*goals, GoalEntry(destination, tuple(a.args[0] for a in moves if a.args[1] == destination)))
     context.moved.update({surface} if moves else set())
     return replace(reading, goals=goals, actions=(*reading.actions, *moves))
+
+
+def _placed_once(readings: list[ClauseReading], context: Discourse) -> list[ClauseReading]:
+    """"Tidy the table: the food into the fridge, ...": a thing the instruction places itself is not
+    also moved to where it usually belongs."""
+    named = {a.args[0] for i, r in enumerate(readings) if i not in context.cleared for a in r.actions
+             if a.skill == "PutObject"}
+    out = []
+    for i, reading in enumerate(readings):
+        if i in context.cleared:
+            reading = replace(reading, actions=tuple(a for a in reading.actions
+                                                     if a.skill != "PutObject" or a.args[0] not in named))
+        out.append(reading)
+    return out
 
 
 def _unique_str(items: Sequence[str]) -> list[str]:
@@ -294,6 +351,7 @@ def _without(group: ObjectGroup, excluded: frozenset[str]) -> ObjectGroup:
     return replace(group, items=items, num=num, holding=tuple(t for t in group.holding if t not in excluded))
 
 
+_PART_OF_LAST = frozenset({"door", "doors", "lid"})
 _CLEARING = frozenset({Intent.EMPTY, Intent.PICK, Intent.PUT, Intent.TRASH})
 _UNIVERSAL = frozenset({"everything", "all", "stuff", "things", "whatever", "anything", "clutter", "mess", "junk"})
 
@@ -386,6 +444,8 @@ def _read_clause(clause: RawClause, position: int, reader: ObjectReader, present
     if preposition is not None and not source and not destination_part:
         destination_part = ["it"]  # "put the potato inside": inside the thing just mentioned
     near = preposition is not None and (preposition in _NEAR_PHRASES or preposition.split()[0] in NEAR_WORDS)
+    if near and source:  # "grab the phone off the counter next to the bread": where the phone is, not a goal
+        destination_part, preposition, near = [], None, False
     destination, destination_states = _destination(destination_part, reader, present, context, notes, lost)
     if destination is None and any(t in _HOLDER_WORDS for t in destination_part):
         destination = _own_holder(objects, present)
@@ -430,7 +490,9 @@ def _read_clause(clause: RawClause, position: int, reader: ObjectReader, present
         intent = Intent.TRASH if destination == "GarbageCan" else Intent.PUT
     groups = [g for g in (_without(g, excluded) for g in objects.groups) if g.items]
     if not groups and (objects.pronoun or intent is not None):
-        groups = resolve_pronoun(intent, context, present, objects.pronoun, notes)
+        said = objects.pronoun or any(t in _PART_OF_LAST for t in objects_part) or (  # "don't shut the door"
+            destination is not None and not objects.unknown and position > 0)  # "slice it and put in fridge"
+        groups = resolve_pronoun(intent, context, present, said, notes)
     if intent == Intent.MAKE and "coffee" in tokens:
         intent = Intent.COFFEE
         lost = [w for w in lost if w != "coffee"]

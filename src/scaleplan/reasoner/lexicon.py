@@ -77,7 +77,7 @@ VERBS: Mapping[str, Intent] = MappingProxyType(
         **dict.fromkeys(_words("fill fills filling refill water"), Intent.FILL),
         **dict.fromkeys(_words("empty empties emptying clear clears unload declutter tidy tidies"), Intent.EMPTY),
         **dict.fromkeys(_words("ignite ignites"), Intent.SWITCH_ON),
-        **dict.fromkeys(_words("grab grabs hold holds get fetch retrieve lift collect"), Intent.PICK),
+        **dict.fromkeys(_words("grab grabs hold holds get fetch retrieve lift collect hand pass rescue"), Intent.PICK),
         **dict.fromkeys(_words("drop drops release"), Intent.DROP),
         **dict.fromkeys(_words("throw throws hurl"), Intent.THROW),
         **dict.fromkeys(_words("push pushes shove"), Intent.PUSH),

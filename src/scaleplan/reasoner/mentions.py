@@ -26,7 +26,7 @@ from scaleplan.reasoner.lexicon import (
     STATE_WORDS,
     number_word,
 )
-from scaleplan.reasoner.nouns import PIECE_WORDS, Mention, NounIndex, singular
+from scaleplan.reasoner.nouns import PIECE_WORDS, Mention, NounIndex, singular, split_camel
 from scaleplan.reasoner.similarity import Similarity
 
 
@@ -162,6 +162,16 @@ class ObjectReader:
             if num is not None and num >= len(items):
                 num = None
             return ObjectGroup(mention.text, items, num, mention.category)
+        head = singular(mention.text.split()[-1])
+        kinds = [t for t in mention.types if (t in self.scene_types or not self.counts)
+                 and head in (w.lower() for w in split_camel(t))]  # "lamps": desk and floor lamps, not switches
+        if len(kinds) > 1 and not pieces and (wants_all or (count is not None and count > 1)):
+            # "both lamps" with a desk lamp and a floor lamp: a plural spans every kind the word names
+            instances = [t for t in kinds for _ in range(max(self.counts.get(t, 1), 1))]
+            chosen_items = tuple(instances if count is None else instances[:count])
+            if count is None or len(chosen_items) == count:
+                notes.append(f"'{mention.text}' covers {', '.join(dict.fromkeys(chosen_items))}")
+                return ObjectGroup(mention.text, chosen_items)
         type_name = mention.types[0]
         if pieces:
             type_name = self._piece(type_name, notes)

@@ -176,7 +176,7 @@ class NounIndex:
         for phrase, candidates in sorted(SYNONYMS.items()):
             chosen = tuple(t for t in candidates if t in present)
             if chosen:
-                phrases[tuple(phrase.split())] = NounSense(types=chosen[:1])
+                phrases[tuple(phrase.split())] = NounSense(types=chosen)  # preferred first
         for name in self.types:  # type names win over synonyms and categories
             words = split_camel(name)
             phrases[words] = NounSense(types=(name,))

@@ -3,7 +3,7 @@
 
 # Verbs that wrap the real request ("I want you to ...", "could you try to ..."): when they govern
 # another verb, that verb is the request; on their own ("I want tea") they are a wish.
-wrappers: [want, need, like, love, wish, try, help, mind, remember, forget, ask, tell, let, go, come, hope,
+wrappers: [ensure, want, need, like, love, wish, try, help, mind, remember, forget, ask, tell, let, go, come, hope,
            prefer, expect, plan, intend, would, should, able, manage, bother, start, begin, continue, keep on]
 
 # Light verbs: "give the mug a scrub", "have a go at the dishes", "do a wipe of the counter",
@@ -50,11 +50,16 @@ verb_synonyms:
   fridge: refrigerate
   microwave: microwave
   make: make
+  have: make
 
 # Verbs of putting something somewhere: with a place ("drop the keys into the bowl",
 # "pop the bread in the toaster") they are a placement, whatever they mean alone.
 placing_verbs: [drop, throw, toss, chuck, pop, stick, shove, slip, tuck, bung, plonk, plop, dump, stuff, slide,
-                push, get, send, hang, rest, sit, stand, lean, line, pack, lay, set, leave, return, park, load]
+                push, get, send, hang, rest, sit, stand, lean, line, pack, lay, set, leave, return, park, load,
+                lock, belong, live, go, store, keep, file, shelve, pile, heap, nestle, perch, wedge]
+
+# Verbs whose subject is the thing placed: "the cutlery goes in the drawer", "it lives on the sofa".
+subject_placing: [go, belong, live, sit, stay, stand, rest, lie]
 
 # Prepositions (one or two words) naming where something goes.
 goal_prepositions: [in, into, inside, "on", onto, upon, to, under, beneath, underneath, atop, within, beside, near,
@@ -71,3 +76,47 @@ parallel: [while, whilst, meanwhile, simultaneously, concurrently, at the same t
 # Subordinators: "after/once/when X, Y" puts X first; "before X, Y" puts Y first; "until X" likewise.
 marks_first: [after, once, when, as soon as]
 marks_later: [before, until, till]
+
+# Words after a request that ask nothing ("..., would you?", "... for me, mate", "... thanks").
+politeness: [would, could, will, can, you, please, thanks, thank, cheers, ta, for, me, mate, love, dear, pal,
+             buddy, now, then, ok, okay, lol, yeah, right, if, possible, mind, sir, quickly, again]
+
+# Informal spellings and text-speak, as ordinary English words (applied word by word before parsing).
+informal:
+  u: you
+  ya: you
+  ur: your
+  pls: please
+  plz: please
+  plez: please
+  cn: can
+  cud: could
+  n: and
+  "&": and
+  thx: thanks
+  ta: thanks
+  gonna: going to
+  wanna: want to
+  gotta: have to
+  lemme: let me
+  gimme: give me
+  telly: television
+  lappy: laptop
+  fridgey: fridge
+  tho: though
+  b4: before
+  2nite: tonight
+  rn: now
+  asap: now
+  bc: because
+  cuz: because
+  coz: because
+  m8: mate
+  veg: vegetables
+  veggies: vegetables
+  loo: toilet
+  brekkie: breakfast
+  cuppa: cup of tea
+  sarnie: sandwich
+  hob: stove
+  tap: faucet
