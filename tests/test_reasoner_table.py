@@ -188,8 +188,8 @@ TABLE: list[tuple[str, str, list[str], list[str]]] = [
     (K, "First slice the apple. After that, put it in the fridge. Finally, switch off the lights.",
      ["Apple=SLICED", "Fridge<AppleSliced", "LightSwitch=OFF"],
      ["SliceObject(Apple)", "PutObject(AppleSliced, Fridge)", "SwitchOff(LightSwitch)"]),
-    (K, "first open the fridge, then put the egg in it and close it", ["Fridge=OPENED", "Fridge<Egg",
-                                                                          "Fridge=CLOSED"],
+    # opened, then closed: only the last state asked of the fridge is a goal
+    (K, "first open the fridge, then put the egg in it and close it", ["Fridge<Egg", "Fridge=CLOSED"],
      ["OpenObject(Fridge)", "PutObject(Egg, Fridge)", "CloseObject(Fridge)"]),
     (K, "Put the apple in the fridge. Do the same with the tomato", ["Fridge<Apple", "Fridge<Tomato"],
      ["PutObject(Apple, Fridge)", "PutObject(Tomato, Fridge)"]),

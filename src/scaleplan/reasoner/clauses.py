@@ -22,6 +22,7 @@ from dataclasses import dataclass
 from enum import Enum
 
 from scaleplan.reasoner.lexicon import PHRASAL, PHRASAL_ONLY, VERBS, Intent
+from scaleplan.reasoner.nouns import names_object
 
 _TOKEN = re.compile(r"[a-z0-9]+|[.,;!?]")
 _HARD = frozenset({".", ";", "!", "?"})
@@ -112,7 +113,7 @@ def starts_with_verb(tokens: tuple[str, ...], at: int) -> bool:
     while i < len(tokens) and (tokens[i] in _SKIP_BEFORE_VERB or tokens[i].isdigit() or tokens[i] in _NEGATION
                                or tokens[i : i + 2] == ("do", "not")):  # "... and don't open X": its own clause
         i += 1
-    if i >= len(tokens):
+    if i >= len(tokens) or names_object(tokens, i):
         return False
     lemma = verb_lemma(tokens[i])
     return lemma is not None and (lemma in VERBS or lemma in PHRASAL_ONLY or _has_particle(tokens, i))

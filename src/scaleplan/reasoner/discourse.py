@@ -12,6 +12,7 @@ from scaleplan.reasoner.lexicon import Intent
 from scaleplan.reasoner.mentions import ObjectGroup
 from scaleplan.reasoner.reading import ClauseReading
 from scaleplan.task import GoalEntry, GoalState
+from scaleplan.world.scene import Scene
 
 _PLACING = frozenset({Intent.PUT, Intent.CHILL, Intent.HEAT, Intent.TRASH, Intent.COOK, Intent.TOAST, Intent.PICK,
                       Intent.THROW, Intent.DROP, Intent.FILL})
@@ -40,7 +41,10 @@ class Discourse:
     last_destination: str | None = None
     cleared: dict[int, tuple[str, str | None]] = field(default_factory=dict)  # clause -> (surface, where to)
     moved: set[str] = field(default_factory=set)  # surfaces whose things were given a place
-    homeless: list[str] = field(default_factory=list)  # things on a cleared surface with nowhere to go
+    homeless: list[str] = field(default_factory=list)
+    last_counts: dict[str, int] = field(default_factory=dict)  # how many of each last object
+    pending_objects: list[str] = field(default_factory=list)  # what a cleared surface held, for "it all"
+    scene: Scene | None = None  # things on a cleared surface with nowhere to go
 
 
 def reverse_links(raw: Sequence[RawClause], readings: list[ClauseReading]) -> list[ClauseReading]:
@@ -92,7 +96,8 @@ def resolve_pronoun(intent: Intent | None, context: Discourse, present: frozense
             if info is not None and info.sliced_type is not None:
                 notes.append(f"'it' after slicing {name} means its pieces ({info.sliced_type})")
                 name = info.sliced_type
-        groups.append(ObjectGroup("it", (name,)))
+        times = context.last_counts.get(name, 1) if intent in _PLACING else 1  # "both CDs ... drop them in"
+        groups.append(ObjectGroup("it", (name,) * max(times, 1)))
     return groups
 
 
@@ -121,6 +126,7 @@ def remember(context: Discourse, groups: Sequence[ObjectGroup], destination: str
     names = [t for g in groups for t in dict.fromkeys(g.items)]
     if names:
         context.last_objects = names
+        context.last_counts = {t: sum(g.items.count(t) for g in groups) for t in names}
     context.history += names + ([destination] if destination else [])
     if intent == Intent.SLICE:
         context.sliced |= set(names)

@@ -38,6 +38,7 @@ import yaml
 
 from scaleplan.reasoner.clauses import Link, tokenize, verb_lemma
 from scaleplan.reasoner.lexicon import PHRASAL, PHRASAL_ONLY, STATE_WORDS, VERBS, Intent
+from scaleplan.reasoner.nouns import object_phrases, object_words
 from scaleplan.reasoner.parse import parse_sentences
 
 #: Dependency labels a predicate can have in an instruction.
@@ -98,6 +99,7 @@ class Frame:
     notes: tuple[str, ...] = ()
     alternative: tuple[str, ...] = ()  # the words if ``ambiguous`` is where the object is, not where it goes
     ambiguous: tuple[str, str, str] | None = None
+    condition: tuple[str, ...] = ()  # a state asked for before this request ("once the TV is on, ...")
 
 
 def known_verb(word: str) -> bool:
@@ -147,8 +149,12 @@ def _is_predicate(token: Any, sentence: Sequence[Any]) -> bool:
     if any(c.dep_ == "nsubj" for c in token.children) and any(c.dep_ in ("acomp", "oprd") and c.lower_ in
                                                               STATE_WORDS for c in token.children):
         return False  # "so it gets cold": a state said of something, part of the request before it
-    if token.dep_ == "conj" and token.head.pos_ in ("NOUN", "PROPN") and not known_verb(lemma):
-        return False  # "the pen and pencil": a noun the tagger took for a verb
+    following = token.nbor().lower_ if token.i + 1 < len(token.doc) else ""
+    if f"{token.lower_} {following}" in object_phrases():
+        return False  # "watering can", "dish sponge": the first word of an object's name
+    if not known_verb(lemma) and not known_verb(token.lower_) and (
+            token.lower_ in object_words() or (token.dep_ == "conj" and token.head.pos_ in ("NOUN", "PROPN"))):
+        return False  # "the pen and pencil", "apple and lettuce": a noun the tagger took for a verb
     if token.pos_ == "VERB" and token.dep_ in _CLAUSAL and lemma != "be":
         return True
     known = lemma in VERBS or lemma in PHRASAL_ONLY or any(lemma == v for v, _ in PHRASAL) \
@@ -159,22 +165,27 @@ def _is_predicate(token: Any, sentence: Sequence[Any]) -> bool:
 
 
 def _owner(token: Any, predicates: Sequence[Any], sentence: Sequence[Any]) -> Any:
-    """The predicate a token belongs to: its nearest predicate ancestor, else the one before it.
-    Order words and conjunctions just before a predicate belong to it ("..., then stack them")."""
-    if (_order_word(token) or token.lower_ in ("and", "but", ",")) and \
+    """The predicate a token belongs to: the nearest one before it in the text (the first predicate takes
+    what comes before it). Instructions are lists of requests, and on them the small parser's attachments
+    are less reliable than word order ("put apple and lettuce in the fridge" makes "lettuce" a verb whose
+    object is the fridge); the tree is used for the roles inside each request. Order words and conjunctions
+    just before a predicate belong to it ("..., then stack them")."""
+    if ((_order_word(token) and token.lower_ not in _TRAILING) or token.lower_ in ("and", "but", ",")) and \
             token.dep_ in ("advmod", "cc", "punct", "npadvmod", "prep"):
         after = [p for p in predicates if 0 < p.i - token.i <= 3]
         if after:
             return after[0]
-    node = token
+    before = [p for p in predicates if p.i <= token.i]
+    linear = before[-1] if before else predicates[0]
+    node = token  # the tree's own predicate, when no other request lies between them ("but don't shut it")
     for _ in range(64):
         if node in predicates:
-            return node
+            low, high = sorted((node.i, token.i))
+            return node if not any(low < p.i < high for p in predicates) else linear
         if node.head.i == node.i:
             break
         node = node.head
-    before = [p for p in predicates if p.i < token.i]
-    return before[-1] if before else predicates[0]
+    return linear
 
 
 def _subtree(token: Any) -> list[Any]:
@@ -207,7 +218,11 @@ def read_frames(text: str, similar_verb: Callable[[str], str | None] | None = No
         for token in sentence:
             owned[_owner(token, predicates, sentence).i].append(token)
         sentence_frames = [_frame(p, owned[p.i], predicates, similar_verb) for p in predicates]
-        frames += _order(sentence_frames, predicates, first_sentence=number == 0 and not frames)
+        for frame in _order(sentence_frames, predicates, first_sentence=number == 0 and not frames):
+            if frame.condition:
+                frames.append(Frame(frame.condition, frame.link if not frames else Link.UNORDERED))
+                frame = replace(frame, link=Link.SEQUENTIAL)
+            frames.append(frame)
     return frames
 
 
@@ -228,18 +243,22 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
         word = token.lower_
         if token.i == predicate.i:
             continue
-        if _structural(token, predicate) or (token.dep_ == "prep" and token.head.i == predicate.i and
-                                             word in vocab.marks_first | vocab.marks_later and
-                                             not any(c.dep_ == "pobj" for c in token.children)):
+        if _structural(token, predicate) or (token.dep_ == "prep" and word in vocab.marks_first | vocab.marks_later
+                                             and not any(c.dep_ == "pobj" for c in token.children)):
             drop.add(token.i)
-    # "once it's there, switch it on", "when they're clean": a condition on the state, not a request
+    # "once it's there, switch it on", "when they're clean": a condition on the state, not a request;
+    # but a state of something named ("once the TV is on") is asked for too, first
     waits = False
+    condition: tuple[str, ...] = ()
     for child in predicate.children:
         marks = {c.lower_ for c in child.children if c.dep_ in ("mark", "advmod")}
         if child.dep_ == "advcl" and child not in predicates and _lemma(child) in ("be", "get", "look", "seem") \
                 and marks & (vocab.marks_first | vocab.marks_later):
             drop.update(t.i for t in child.subtree)
             waits = True
+            said = [t for t in child.subtree if t.dep_ not in ("mark", "aux", "punct") and t.i != child.i]
+            if any(t.lower_ in STATE_WORDS for t in said) and any(t.pos_ in ("NOUN", "PROPN") for t in said):
+                condition = ("make", *(w for t in said for w in tokenize(t.text)))  # "once the TV is on"
     if waits:
         notes.append("a condition on an earlier step ('once ... is ...') read as 'after it'")
     # light verbs: "give the mug a scrub" -> "scrub the mug"
@@ -253,9 +272,22 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
                 break
     subject = next((c for c in predicate.children if c.dep_ in ("nsubj", "nsubjpass")), None)
     imperative = subject is None or subject.lower_ in ("you", "u", "ya")
+    if lemma in vocab.light_verbs | {"fix", "prepare", "cook"}:  # "do me a fried egg": fry the egg
+        for child in predicate.children:
+            if child.dep_ not in ("dobj", "dative", "attr"):
+                continue
+            done = next((a for a in child.children if a.dep_ == "amod" and _MADE_BY.get(STATE_WORDS.get(a.lower_, ""))
+                         and a.lower_.endswith("ed")), None)
+            if done is not None:
+                verb = lemma = _PARTICIPLE_VERB.get(done.lower_) or _MADE_BY[STATE_WORDS[done.lower_]]
+                drop.add(done.i)
+                notes.append(f"'a {done.lower_} {child.lower_}' read as '{verb} the {child.lower_}'")
+                break
     if lemma in vocab.verb_synonyms and predicate.pos_ == "VERB" and imperative:
         verb = lemma = vocab.verb_synonyms[lemma]
     goal_pps = [c for c in predicate.children if c.dep_ in ("prep", "prt", "advmod") and _is_goal_prep(c)]
+    goal_pps += [g for c in predicate.children if c.lower_ in _IDLE_ADVERBS | {"away", "down", "up"}
+                 for g in c.children if g.dep_ == "prep" and _is_goal_prep(g)]  # "lock it away in the safe"
     if not goal_pps:  # "put the apple in the fridge" may attach the place to the object
         themes = [t for t in tokens if t.head.i == predicate.i and t.dep_ in ("dobj", "dative")]
         themes += [c for t in themes for c in t.conjuncts]
@@ -319,7 +351,8 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
         words = (verb, *(w for w in words if w != verb))
     other = _words(tokens, drop | alternative, predicate, verb, negated) if ambiguous else ()
     return Frame(words, Link.SEQUENTIAL if waits else Link.UNORDERED, negated=negated, predicate=verb,
-                 locatives=tuple(locatives), notes=tuple(notes), alternative=other, ambiguous=ambiguous)
+                 locatives=tuple(locatives), notes=tuple(notes), alternative=other, ambiguous=ambiguous,
+                 condition=condition)
 
 
 #: A state word and the word for the opposite state, for "isn't left open", "don't switch it off".
@@ -339,6 +372,9 @@ def _words(tokens: Sequence[Any], drop: set[int], predicate: Any, verb: str, neg
         if flip and token.lower_ in _OPPOSITE and token.i > predicate.i:
             words.append(_OPPOSITE[token.lower_])
             flip = False
+            continue
+        if token.dep_ == "acl" and str(token.lemma_).lower() in ("contain", "hold", "carry"):
+            words.append("of")  # "a plate containing an egg": a plate of an egg
             continue
         words += [verb] if token.i == predicate.i else [w for w in tokenize(token.text) if w not in (",", ".")]
     if negated and words and any(w in _OPPOSITE for w in words[1:]) and \
@@ -360,6 +396,13 @@ def _phrasal_free(words: Sequence[str], verb: str) -> bool:
     """Only a plain close/shut/switch-off verb can be kept the other way ("don't shut the door")."""
     return not any((verb, w) in PHRASAL and PHRASAL[(verb, w)] != VERBS.get(verb) for w in words)
 
+
+#: "a fried egg", "some chopped lettuce": the verb that makes the state the adjective names.
+_MADE_BY = {"COOKED": "cook", "SLICED": "slice", "CLEANED": "wash", "HOT": "heat", "COLD": "chill"}
+_PARTICIPLE_VERB = {"fried": "fry", "boiled": "boil", "toasted": "toast", "chopped": "chop", "diced": "dice"}
+
+#: Order words said at the end of the request they belong to ("slice them simultaneously, and ...").
+_TRAILING = frozenset({"parallelly", "simultaneously", "concurrently", "together", "later"})
 
 #: Adverbs of direction that say nothing about the goal ("bring the CD over", "put it back").
 _IDLE_ADVERBS = frozenset({"over", "back", "along", "around", "round", "here", "there"})

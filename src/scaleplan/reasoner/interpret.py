@@ -17,7 +17,7 @@ from collections.abc import Sequence
 from dataclasses import replace
 
 from scaleplan.reasoner import conventions as conv
-from scaleplan.reasoner.areas import relocations
+from scaleplan.reasoner.areas import objects_on, relocations
 from scaleplan.reasoner.categories import known_type
 from scaleplan.reasoner.clauses import Link, RawClause, split_clauses, tokenize, verb_lemma
 from scaleplan.reasoner.commonsense import read_needs
@@ -44,7 +44,7 @@ from scaleplan.reasoner.lexicon import (
     Intent,
 )
 from scaleplan.reasoner.mentions import ObjectGroup, ObjectReader, ObjectReading
-from scaleplan.reasoner.nouns import SYNONYMS, NounIndex, split_camel
+from scaleplan.reasoner.nouns import SYNONYMS, NounIndex, names_object, split_camel
 from scaleplan.reasoner.reading import ClauseReading, Interpretation, Ordering
 from scaleplan.reasoner.realize import realize, unique
 from scaleplan.reasoner.similarity import Similarity, default_similarity
@@ -122,7 +122,7 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
     parents = _all_parents(scene_types)
     raw = _with_purposes(_clauses([_choose_reading(f, reader, parents, notes) for f in frames]))
     notes += [n for f in frames for n in f.notes]
-    context = Discourse(parents=_parents(scene_types))
+    context = Discourse(parents=_parents(scene_types), scene=scene_types if isinstance(scene_types, Scene) else None)
     readings: list[ClauseReading] = []
     lost_by_clause: list[list[str]] = []
     for raw_clause in raw:
@@ -139,7 +139,7 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
     readings = reverse_links(raw, readings)
     readings = drop_passing_picks(readings, notes)
     readings = drop_superseded_placements(readings, notes)
-    goals = unique(g for r in readings for g in r.goals)
+    goals = _last_state_wins(unique(g for r in readings for g in r.goals), notes)
     actions = _merge_actions(readings)
     if not tokens:
         notes.append("empty instruction")
@@ -223,13 +223,14 @@ def _with_needs(text: str, readings: list[ClauseReading], lost: list[list[str]],
     if whole:
         empty = list(range(len(readings)))
     targets = [(empty, text)] if whole else [([i], readings[i].text) for i in empty]
+    asked = [g for r in readings for g in r.goals]
     for clauses, words in targets:
         needs = read_needs(words, scene_types)
-        if not needs:
-            continue
+        if not needs or (asked and needs[0].score < _SITUATION_BESIDE_REQUESTS):
+            continue  # beside explicit requests, a clause like "I'm still reading" is an explanation
         best = needs[0].score
         chosen = [n for n in needs if n.score >= best - 0.05 and n.goals]
-        goals = unique(g for n in chosen for g in n.goals)
+        goals = tuple(g for g in unique(g for n in chosen for g in n.goals) if not _contradicts(g, asked))
         if not goals:
             continue
         for need in chosen:
@@ -241,6 +242,30 @@ def _with_needs(text: str, readings: list[ClauseReading], lost: list[list[str]],
         for i in clauses:
             lost[i] = []
     return readings
+
+
+#: A situation said beside explicit requests adds goals only when its reading is this sure.
+_SITUATION_BESIDE_REQUESTS = 0.9
+_OPPOSITES = {GoalState.ON: GoalState.OFF, GoalState.OFF: GoalState.ON, GoalState.OPENED: GoalState.CLOSED,
+              GoalState.CLOSED: GoalState.OPENED}
+
+
+def _last_state_wins(goals: Sequence[GoalEntry], notes: list[str]) -> tuple[GoalEntry, ...]:
+    """"Open the safe, put the phone in it, then close it": only the last state asked of a thing is a goal."""
+    out: list[GoalEntry] = []
+    for goal in goals:
+        opposite = _OPPOSITES.get(goal.state) if goal.state is not None else None
+        earlier = [g for g in out if opposite is not None and g.name == goal.name and g.state == opposite]
+        for g in earlier:
+            notes.append(f"'{g}' is a step: a later request leaves it {goal.state.value if goal.state else ''}")
+        out = [g for g in out if g not in earlier] + [goal]
+    return tuple(out)
+
+
+def _contradicts(goal: GoalEntry, asked: Sequence[GoalEntry]) -> bool:
+    """A goal from household knowledge never overrides what the instruction asks ("... but not the lamp")."""
+    opposite = _OPPOSITES.get(goal.state) if goal.state is not None else None
+    return opposite is not None and any(a.name == goal.name and a.state == opposite for a in asked)
 
 
 def _with_clearing(reading: ClauseReading, position: int, context: Discourse,
@@ -385,7 +410,7 @@ def _find_verb(tokens: tuple[str, ...]) -> int | None:
         if tokens[i] == "make" and i + 1 < len(tokens) and tokens[i + 1] != "sure":
             break
         i += 1
-    if i < len(tokens) and verb_lemma(tokens[i]) is not None:
+    if i < len(tokens) and verb_lemma(tokens[i]) is not None and not names_object(tokens, i):
         return i
     return None
 
@@ -474,8 +499,13 @@ def _read_clause(clause: RawClause, position: int, reader: ObjectReader, present
     if intent == Intent.EMPTY and groups_exist(objects):
         clearing = True
     if clearing:  # the surface ends empty; its things go to the place named, if any
-        context.cleared[position] = (objects.groups[0].items[0], destination)
+        surface = objects.groups[0].items[0]
+        context.cleared[position] = (surface, destination)
         destination, near = None, False
+        if context.scene is not None:  # "... and put it all on the desk": "it" is what was on the surface
+            things = objects_on(surface, context.scene)
+            if things:
+                context.pending_objects = things
     states = list(objects.states) + destination_states
     if intent is None and verb is not None:
         lost.append(verb)
@@ -501,6 +531,9 @@ def _read_clause(clause: RawClause, position: int, reader: ObjectReader, present
     notes += list(realized.notes)
     after = clause_after(clause, position, groups, destination, context)
     remember(context, groups, destination, intent, position)
+    if context.pending_objects:
+        context.last_objects, context.pending_objects = context.pending_objects, []
+        context.last_counts = {t: context.last_objects.count(t) for t in context.last_objects}
     if intent is not None:
         context.last_intent, context.last_verb, context.last_destination = intent, verb, destination
     reading = ClauseReading(text, intent.value if intent else None, realized.goals, realized.actions, after,

@@ -117,7 +117,9 @@ class ObjectReader:
             prefix = tokens[previous_end : mention.start]
             suffix = tokens[mention.end : following_end]
             group = self._group(mention, prefix, suffix, notes)
-            if group is not None and groups and self._carried(tokens, mentions[position - 1], mention, groups[-1]):
+            if group is not None and groups and (
+                    self._carried(tokens, mentions[position - 1], mention, groups[-1])
+                    or (groups[-1].holding and self._listed(tokens, mentions[position - 1], mention))):
                 groups[-1] = replace(groups[-1], holding=groups[-1].holding + group.items)
                 notes.append(f"'{groups[-1].phrase} of {mention.text}': the {groups[-1].items[0]} carries it")
             elif group is not None:
@@ -186,6 +188,12 @@ class ObjectReader:
         else:
             times = 1
         return ObjectGroup(mention.text, (type_name,) * times)
+
+    @staticmethod
+    def _listed(tokens: Sequence[str], before: Mention, mention: Mention) -> bool:
+        """"a plate of an egg and a tomato": the next item of what the container carries."""
+        between = [t for t in tokens[before.end : mention.start] if t not in ("a", "an", "the", "some", ",")]
+        return between == ["and"]
 
     def _carried(self, tokens: Sequence[str], before: Mention, mention: Mention, group: ObjectGroup) -> bool:
         """"a bowl of apples": a carried container, "of", then what it holds."""

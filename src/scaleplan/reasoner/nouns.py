@@ -20,6 +20,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from functools import cache
 from types import MappingProxyType
 
 from scaleplan.reasoner.categories import CATEGORY_NAMES
@@ -219,3 +220,27 @@ class NounIndex:
             else:
                 i += 1
         return found
+
+
+@cache
+def object_words() -> frozenset[str]:
+    """Every word of every AI2-THOR type name and of the English names for them ("lettuce", "watering")."""
+    from scaleplan.world.knowledge import object_types
+
+    words = {w.lower() for t in object_types() for w in split_camel(t.name)}
+    words |= {w for phrase in SYNONYMS for w in phrase.split()}
+    return frozenset(words)
+
+
+@cache
+def object_phrases() -> frozenset[str]:
+    """Two-word names of AI2-THOR types and their English names ("watering can", "paper towel")."""
+    from scaleplan.world.knowledge import object_types
+
+    names = [" ".join(split_camel(t.name)).lower() for t in object_types()] + list(SYNONYMS)
+    return frozenset(" ".join(n.split()[:2]) for n in names if len(n.split()) >= 2)
+
+
+def names_object(tokens: Sequence[str], at: int) -> bool:
+    """Whether the words at ``at`` begin an object's name ("watering can"), so are no verb."""
+    return " ".join(tokens[at : at + 2]) in object_phrases()

@@ -61,6 +61,9 @@ def realize(intent: Intent | None, verb: str, groups: Sequence[ObjectGroup], des
             parts += [conv.Realized((GoalEntry(t, (), GoalState.COLD),))
                       for g in groups for t in dict.fromkeys(g.items[: g.num])]
         return _join(parts)
+    for group in groups:  # "microwave a plate of an egg and a tomato": the plate carries them
+        if group.holding:
+            parts.append(conv.contain(group.items[0], tuple(t for t in group.holding if t != group.items[0]), None))
     for group in groups:
         chosen = group.items if group.num is None else group.items[: group.num]
         if group.num is not None:
