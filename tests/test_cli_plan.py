@@ -18,7 +18,8 @@ def test_json_output_and_out_directory(tmp_path: Path, capsys: pytest.CaptureFix
     assert data["ok"] and data["score"]["complete"]
     assert data["terminal_actions"] == ["PutObject(Apple, Fridge)"]
     assert sorted(p.name for p in tmp_path.iterdir()) == [
-        "calls.jsonl", "domain.pddl", "plan.json", "plan.py", "problem.pddl"]
+        "calls.jsonl", "domain.pddl", "plan.json", "plan.py", "problem.pddl", "report.html",
+        "subtask-s1.plan", "subtask-s1.problem.pddl", "trace.jsonl"]
     plan = json.loads((tmp_path / "plan.json").read_text())
     assert [s["skill"] for s in plan["steps"]][-1] == "PutObject"
     compile((tmp_path / "plan.py").read_text(), "plan.py", "exec")

@@ -143,3 +143,7 @@ def parse_team(spec: str | None) -> Team:
     if not path.is_file():
         raise RobotError(f"--robots {spec!r} is neither SMART-LLM ids like 1,2,3 nor an existing file")
     return load_team_file(path)
+
+
+load_team = parse_team
+"""The Python API's name for :func:`parse_team` (``scaleplan.load_team("1,2")``, a robots file, or None)."""

@@ -16,6 +16,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from enum import Enum
+from typing import Any
 
 from scaleplan.errors import InputError
 
@@ -58,6 +59,42 @@ class GoalEntry:
         if self.contains:
             parts.append("contains " + ", ".join(self.contains))
         return " ".join(parts)
+
+    def to_json(self) -> dict[str, Any]:
+        """The benchmark's form (MAT-THOR ``object_states`` entries); :meth:`from_json` reads it back.
+
+        >>> entry = GoalEntry("Fridge", ("Apple",))
+        >>> entry.to_json()
+        {'name': 'Fridge', 'contains': ['Apple'], 'state': None, 'num_contains': None}
+        >>> GoalEntry.from_json(entry.to_json()) == entry
+        True
+        """
+        return {"name": self.name, "contains": list(self.contains),
+                "state": None if self.state is None else self.state.value, "num_contains": self.num_contains}
+
+    @classmethod
+    def from_json(cls, entry: object) -> GoalEntry:
+        """A goal entry from its benchmark form (see :meth:`to_json`); ValueError saying what is wrong."""
+        if not isinstance(entry, dict):
+            raise ValueError("each object_states entry must be an object with name, contains, state")
+        name = entry.get("name")
+        if not isinstance(name, str) or not name.strip():
+            raise ValueError(f"goal entry without a name: {entry}")
+        contains = entry.get("contains", [])
+        if not isinstance(contains, list) or not all(isinstance(c, str) for c in contains):
+            raise ValueError(f"goal {name}: 'contains' must be a list of type names")
+        state_word = entry.get("state")
+        state = None
+        if state_word is not None:
+            try:
+                state = GoalState(str(state_word).upper())
+            except ValueError:
+                known = ", ".join(s.value for s in GoalState)
+                raise ValueError(f"goal {name}: unknown state {state_word!r} (known: {known})") from None
+        num = entry.get("num_contains")
+        if num is not None and (not isinstance(num, int) or isinstance(num, bool)):
+            raise ValueError(f"goal {name}: num_contains must be a whole number")
+        return cls(name, tuple(contains), state, num)
 
 
 _CALL = re.compile(r"^\s*([A-Za-z][A-Za-z0-9_]*)\s*\(\s*(.*?)\s*\)\s*$")

@@ -23,7 +23,7 @@ from pathlib import Path
 from typing import Any
 
 from scaleplan.errors import TaskFileError
-from scaleplan.task import GoalEntry, GoalState
+from scaleplan.task import GoalEntry
 
 
 @dataclass(frozen=True)
@@ -55,26 +55,7 @@ class TaskSet:
 
 
 def _goal(entry: Any) -> GoalEntry:
-    if not isinstance(entry, dict):
-        raise ValueError("each object_states entry must be an object with name, contains, state")
-    name = entry.get("name")
-    if not isinstance(name, str) or not name.strip():
-        raise ValueError(f"goal entry without a name: {entry}")
-    contains = entry.get("contains", [])
-    if not isinstance(contains, list) or not all(isinstance(c, str) for c in contains):
-        raise ValueError(f"goal {name}: 'contains' must be a list of type names")
-    state_word = entry.get("state")
-    state = None
-    if state_word is not None:
-        try:
-            state = GoalState(str(state_word).upper())
-        except ValueError:
-            known = ", ".join(s.value for s in GoalState)
-            raise ValueError(f"goal {name}: unknown state {state_word!r} (known: {known})") from None
-    num = entry.get("num_contains")
-    if num is not None and (not isinstance(num, int) or isinstance(num, bool)):
-        raise ValueError(f"goal {name}: num_contains must be a whole number")
-    return GoalEntry(name, tuple(contains), state, num)
+    return GoalEntry.from_json(entry)
 
 
 def _task(record: Any) -> BenchmarkTask:

@@ -10,11 +10,11 @@ from __future__ import annotations
 
 import json
 from collections.abc import Mapping
-from typing import Any
 
 from scaleplan.bench.datasets import BenchmarkTask
 from scaleplan.bench.jobs import Cause, JobKey, JobResult, JobStatus
 from scaleplan.pipeline.outcome import PlanOutcome, Stage
+from scaleplan.pipeline.report import trace_jsonl
 from scaleplan.scoring.metrics import TaskScore, score_task
 from scaleplan.sim.executor import ExecutionResult, SkillRecord
 
@@ -91,25 +91,6 @@ def failure_cause(outcome: PlanOutcome, score: TaskScore | None, execution: Exec
 
 def describe_record(record: SkillRecord) -> str:
     return f"{record.step}: {record.error}" if record.error else str(record.step)
-
-
-def trace_jsonl(execution: ExecutionResult) -> str:
-    """The execution trace, one skill a line."""
-    lines = []
-    for record in execution.records:
-        step = record.step
-        entry: dict[str, Any] = {
-            "time": step.time,
-            "robot": step.robot,
-            "skill": step.skill,
-            "args": list(step.args),
-            "success": record.success,
-            "error": record.error,
-            "primitives": list(record.primitives),
-            "object_ids": list(record.object_ids),
-        }
-        lines.append(json.dumps(entry, sort_keys=True))
-    return "".join(line + "\n" for line in lines)
 
 
 def call_totals(calls_jsonl: str) -> tuple[int, int, int]:

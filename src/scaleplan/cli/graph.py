@@ -2,6 +2,7 @@
 
 scaleplan graph --domain household --format text
 scaleplan graph --domain my-domain.pddl --format dot > graph.dot
+scaleplan graph --domain household --format svg > graph.svg     (or html: a page with the picture)
 """
 
 from __future__ import annotations
@@ -11,8 +12,9 @@ import sys
 
 from scaleplan.domains import load_domain
 from scaleplan.graph.action_graph import action_graph
+from scaleplan.pages.graph_picture import action_graph_page, action_graph_svg
 
-FORMATS = ("text", "json", "dot")
+FORMATS = ("text", "json", "dot", "svg", "html")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -23,6 +25,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     graph = action_graph(load_domain(args.domain))
-    render = {"text": graph.to_text, "json": graph.to_json, "dot": graph.to_dot}[args.format]
+    render = {"text": graph.to_text, "json": graph.to_json, "dot": graph.to_dot,
+              "svg": lambda: action_graph_svg(graph) + "\n", "html": lambda: action_graph_page(graph)}[args.format]
     sys.stdout.write(render())
     return 0

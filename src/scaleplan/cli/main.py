@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 
 from scaleplan import __version__
 from scaleplan.errors import ScaleplanError
@@ -21,12 +21,36 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "filter": ("scaleplan.cli.filter", "filter a scene down to what some terminal actions need"),
     "solve": ("scaleplan.cli.solve", "solve a PDDL problem and validate the plan"),
     "plan": ("scaleplan.cli.plan", "turn an instruction into a validated multi-robot plan"),
+    "execute": ("scaleplan.cli.execute", "run a saved plan.json again in a simulator and score it"),
+    "validate": ("scaleplan.cli.validate", "check a plan (plan.json or sas_plan) against a PDDL domain and problem"),
     "bench": ("scaleplan.cli.bench", "run benchmark tasks with one or more methods"),
     "report": ("scaleplan.cli.report", "print tables from a benchmark run directory"),
 }
 
 
-def build_parser() -> argparse.ArgumentParser:
+def command_of(argv: Sequence[str]) -> str | None:
+    """The subcommand named in ``argv`` (skipping the global options), or None.
+
+    >>> command_of(["--data-dir", "plan", "graph", "--domain", "household"])
+    'graph'
+    >>> command_of(["--version"]) is None
+    True
+    """
+    tokens = iter(argv)
+    for token in tokens:
+        if token == "--data-dir":
+            next(tokens, None)
+        elif not token.startswith("-"):
+            return token if token in COMMANDS else None
+    return None
+
+
+def build_parser(commands: Collection[str] | None = None) -> argparse.ArgumentParser:
+    """The parser; only the modules of ``commands`` (default: all) are imported and get their options.
+
+    Importing a subcommand's module is most of the start-up time (the pipeline, the planners),
+    so ``scaleplan --version`` imports none and ``scaleplan graph`` imports only the graph module.
+    """
     parser = argparse.ArgumentParser(
         prog="scaleplan",
         description="Language-enabled task planning for heterogeneous multi-robot teams.",
@@ -39,21 +63,21 @@ def build_parser() -> argparse.ArgumentParser:
     )
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name, (module_name, help_text) in COMMANDS.items():
-        try:
-            module = importlib.import_module(module_name)
-        except ModuleNotFoundError as exc:
-            if exc.name != module_name:
-                raise
-            continue  # subcommand not built yet
-        sub = subparsers.add_parser(name, help=help_text, description=module.__doc__)
+        sub = subparsers.add_parser(name, help=help_text)
+        if commands is not None and name not in commands:
+            continue
+        module = importlib.import_module(module_name)
+        sub.description = module.__doc__
         module.add_arguments(sub)
         sub.set_defaults(run=module.run)
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
-    args = parser.parse_args(argv)
+    arguments = sys.argv[1:] if argv is None else list(argv)
+    command = command_of(arguments)
+    parser = build_parser(() if command is None else (command,))
+    args = parser.parse_args(arguments)
     if args.data_dir:
         set_data_dir(args.data_dir)
     if not getattr(args, "run", None):

@@ -19,18 +19,24 @@ import json
 import math
 from pathlib import Path
 
-from rich.console import Console
-
+from scaleplan.cli.output import stdout_console
 from scaleplan.errors import InputError
 from scaleplan.pipeline.outcome import Mode, PlanOutcome, Stage
 from scaleplan.pipeline.report import outcome_json, render_outcome, write_outputs
 from scaleplan.pipeline.request import PlanRequest
 from scaleplan.pipeline.run import plan_instruction
 from scaleplan.planners.registry import PLANNERS
+from scaleplan.sim.thor import PLATFORMS
 
 EXIT_NO_PLAN = 3
 EXIT_EXECUTION = 4
 EXIT_MODEL = 5
+
+
+def add_thor_platform(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--thor-platform", choices=PLATFORMS, default="auto",
+                        help="with --sim thor: cloud (CloudRendering, headless with a GPU), x11 (needs DISPLAY), "
+                             "or auto (default: x11 when DISPLAY is set)")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -47,10 +53,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--execute", action="store_true", help="run the plan in the simulator and report the result")
     parser.add_argument("--sim", choices=["thorsim", "thor"], default="thorsim",
                         help="thorsim (default, our emulator) or thor (real AI2-THOR, needs scaleplan[thor])")
+    add_thor_platform(parser)
     parser.add_argument("--no-force", action="store_true",
                         help="execute with forceAction=False (visibility and placement checks)")
     parser.add_argument("--out", type=Path, default=None,
-                        help="write plan.json, plan.py, domain.pddl, problem.pddl, calls.jsonl here")
+                        help="write plan.json, plan.py, report.html, domain.pddl, problem.pddl, per-subtask "
+                             "PDDL problems and plans, calls.jsonl and (with --execute) trace.jsonl here")
     parser.add_argument("--no-cache", action="store_true", help="do not read or write the model response cache")
     parser.add_argument("--llm-timeout", type=float, default=60.0, metavar="S",
                         help="seconds per model request before it counts as failed (default: 60)")
@@ -85,18 +93,18 @@ def run(args: argparse.Namespace) -> int:
         planner=args.planner,
         execute=args.execute,
         sim=args.sim,
+        thor_platform=args.thor_platform,
         force_action=not args.no_force,
         use_cache=not args.no_cache,
         llm_timeout=args.llm_timeout,
     )
-    outcome, artefacts = plan_instruction(request)
-    if args.out is not None:
-        write_outputs(args.out, outcome, artefacts)
-    console = Console()
+    outcome, _ = plan_instruction(request)
+    written = write_outputs(args.out, outcome) if args.out is not None else ()
+    console = stdout_console()
     if args.json:
         console.print_json(json.dumps(outcome_json(outcome)))
     else:
         render_outcome(console, outcome)
         if args.out is not None:
-            console.print(f"[dim]wrote {', '.join(sorted(artefacts))} to {args.out}[/dim]")
+            console.print(f"[dim]wrote {', '.join(written)} to {args.out}[/dim]")
     return exit_code(outcome)

@@ -21,14 +21,15 @@ import json
 import time
 from collections.abc import Callable, Mapping
 from enum import Enum
-from typing import Any
+from typing import TYPE_CHECKING, Any
 from urllib.parse import urlsplit, urlunsplit
-
-import openai
 
 from scaleplan.errors import MissingAPIKeyError, ModelError, ModelUnreachableError
 from scaleplan.llm.protocol import Message, ModelAnswer, ModelIdentity, ModelRequest, thaw
 from scaleplan.llm.schema import NoJSONError, extract_json, root_type
+
+if TYPE_CHECKING:  # the SDK takes seconds to import: only a run that talks to a model pays for it
+    import openai
 
 OPENAI_BASE_URL = "https://api.openai.com/v1"
 BASE_URL_VAR = "SCALEPLAN_BASE_URL"
@@ -178,6 +179,8 @@ class OpenAIChatModel:
         return text, finish, refusal
 
     def _create_with_fallbacks(self, request: ModelRequest) -> Any:
+        import openai
+
         while True:
             try:
                 return self._create_with_retries(request)
@@ -196,6 +199,8 @@ class OpenAIChatModel:
                 raise ModelError(f"model server {self.identity.endpoint} failed: {self._redact(str(exc))}") from None
 
     def _create_with_retries(self, request: ModelRequest) -> Any:
+        import openai
+
         client = self._connect()
         kwargs = self._arguments(request)
         attempt = 0
@@ -238,6 +243,8 @@ class OpenAIChatModel:
         return kwargs
 
     def _connect(self) -> openai.OpenAI:
+        import openai
+
         if self._client is None:
             self._client = openai.OpenAI(
                 api_key=self._api_key, base_url=self.base_url, timeout=self.timeout_s, max_retries=0
@@ -260,6 +267,8 @@ class OpenAIChatModel:
         return delay
 
     def _unreachable(self, exc: Exception, tries: int) -> ModelUnreachableError:
+        import openai
+
         where = f"model server {self.identity.endpoint} (model {self.model!r})"
         if isinstance(exc, openai.APITimeoutError):
             why = f"did not answer within {self.timeout_s:g} s"

@@ -75,7 +75,10 @@ def _domain_lark() -> Any:
     from lark import Lark
     from pddl.parser import GRAMMAR_FILE, PARSERS_DIRECTORY
 
-    return Lark(GRAMMAR_FILE.read_text(), parser="lalr", import_paths=[PARSERS_DIRECTORY], start="domain")
+    # cache=True: lark keeps the analysed grammar in the temp directory, keyed by the grammar's hash; building
+    # it is a quarter of a second, most of what `scaleplan plan` spends before the pipeline starts.
+    return Lark(GRAMMAR_FILE.read_text(), parser="lalr", import_paths=[PARSERS_DIRECTORY], start="domain",
+                cache=True)
 
 
 def _lark_message(exc: Exception) -> str:

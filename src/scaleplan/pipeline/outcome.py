@@ -10,6 +10,7 @@ from __future__ import annotations
 import enum
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 from types import MappingProxyType
 from typing import TYPE_CHECKING
 
@@ -139,7 +140,18 @@ class PlanOutcome:
     model_seconds: float = 0.0
     notes: tuple[str, ...] = ()
     """What the stages left out or assumed, in words (parts of the instruction not grounded, ...)."""
+    artefacts: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
+    """The files of ``--out`` by name: plan.json, plan.py, domain.pddl, problem.pddl, calls.jsonl, ..."""
 
     @property
     def ok(self) -> bool:
         return self.failure is None
+
+    def write(self, directory: str | Path) -> tuple[str, ...]:
+        """Write the run's files into ``directory`` (created if missing); returns their names.
+
+        The artefacts, ``trace.jsonl`` when the plan was executed, and ``report.html``.
+        """
+        from scaleplan.pipeline.report import write_outputs
+
+        return write_outputs(Path(directory), self)

@@ -2,14 +2,18 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from rich.console import Console
 from rich.table import Table
 
 from scaleplan.errors import InputError
 from scaleplan.pipeline.outcome import PlanOutcome
+
+if TYPE_CHECKING:
+    from scaleplan.sim.executor import ExecutionResult
 
 
 def outcome_json(outcome: PlanOutcome) -> dict[str, Any]:
@@ -121,11 +125,44 @@ def render_outcome(console: Console, outcome: PlanOutcome) -> None:
     console.print(f"[dim]time: {times}; model {outcome.model_seconds:.2f} s[/dim]")
 
 
-def write_outputs(directory: Path, outcome: PlanOutcome, artefacts: dict[str, str]) -> None:
-    """Write the artefacts (plan.json, plan.py, domain.pddl, problem.pddl, calls.jsonl) into ``directory``."""
+def trace_jsonl(execution: ExecutionResult) -> str:
+    """The execution trace, one attempted skill a line: step, success, error, primitives sent, objects used."""
+    lines = []
+    for record in execution.records:
+        step = record.step
+        entry: dict[str, Any] = {
+            "time": step.time,
+            "robot": step.robot,
+            "skill": step.skill,
+            "args": list(step.args),
+            "success": record.success,
+            "error": record.error,
+            "primitives": list(record.primitives),
+            "object_ids": list(record.object_ids),
+            "robot_position": None if record.robot_position is None else list(record.robot_position),
+        }
+        lines.append(json.dumps(entry, sort_keys=True))
+    return "".join(line + "\n" for line in lines)
+
+
+def output_files(outcome: PlanOutcome) -> dict[str, str]:
+    """Every file of ``--out`` by name: the run's artefacts, ``trace.jsonl`` if it ran, ``report.html``."""
+    from scaleplan.pages.plan_page import plan_page
+
+    files = dict(outcome.artefacts)
+    if outcome.execution is not None:
+        files["trace.jsonl"] = trace_jsonl(outcome.execution)
+    files["report.html"] = plan_page(outcome)
+    return files
+
+
+def write_outputs(directory: Path, outcome: PlanOutcome) -> tuple[str, ...]:
+    """Write :func:`output_files` into ``directory``; returns the names written."""
+    files = output_files(outcome)
     try:
         directory.mkdir(parents=True, exist_ok=True)
-        for name, text in sorted(artefacts.items()):
-            (directory / name).write_text(text)
+        for name, text in sorted(files.items()):
+            (directory / name).write_text(text, encoding="utf-8")
     except OSError as exc:
         raise InputError(f"cannot write the outputs to {directory}: {exc}") from None
+    return tuple(sorted(files))

@@ -41,6 +41,7 @@ class PlanRequest:
     planner: str = "builtin"
     execute: bool = False
     sim: str = "thorsim"
+    thor_platform: str = "auto"  # with sim="thor": auto, cloud (CloudRendering) or x11
     force_action: bool = True
     use_cache: bool = True
     llm_timeout: float = 60.0  # seconds per model request

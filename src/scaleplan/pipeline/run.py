@@ -13,6 +13,7 @@ anything runs, ``scale-plan`` mode runs them as written (the paper's method).
 from __future__ import annotations
 
 import json
+import re
 import time
 from collections.abc import Callable
 from dataclasses import replace
@@ -42,7 +43,8 @@ from scaleplan.pipeline.propose import propose_offline
 from scaleplan.pipeline.relevance import GroundedTask, filter_task, ground_proposal, keep_objects, unfiltered
 from scaleplan.pipeline.repair import repair, validate
 from scaleplan.pipeline.request import Filtering, PlanRequest
-from scaleplan.pipeline.subplans import State, solve_subtask
+from scaleplan.pipeline.subplans import State, restricted_problem, solve_subtask
+from scaleplan.planners.fast_downward import sas_plan_text
 from scaleplan.planners.grounding import GroundAction
 from scaleplan.robots import Team, parse_team
 from scaleplan.scoring.metrics import score_task
@@ -98,8 +100,15 @@ def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
     Bad input (unknown scene, robots, planner) raises an InputError; a model server that
     cannot be reached raises a ModelError; everything else that fails is a recorded
     :class:`StageFailure` in the outcome. ``model`` and ``simulator`` override the
-    request's ``llm`` and ``sim`` (tests, benchmarks).
+    request's ``llm`` and ``sim`` (tests, benchmarks). The artefacts are also the
+    outcome's ``artefacts``.
     """
+    outcome, artefacts = _plan_instruction(request, model, simulator)
+    return replace(outcome, artefacts=MappingProxyType(dict(artefacts))), artefacts
+
+
+def _plan_instruction(request: PlanRequest, model: ChatModel | None,
+                      simulator: Simulator | None) -> tuple[PlanOutcome, Artefacts]:
     scene = _scene(request)
     team = _team(request)
     domain = load_domain("household")
@@ -169,6 +178,7 @@ def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
     run.update(allocation=allocation)
 
     # integrate
+    produce = _recorded(produce, filtered, grounded, artefacts)
     integration = run.timed(Stage.INTEGRATE, lambda: integrate(filtered.domain, hp, subtasks, allocation,
                                                                filtered.problem.init, produce))
     if integration.failures and (offline or request.mode is Mode.SCALE_PLAN):
@@ -192,8 +202,13 @@ def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
     # translate
     schedule = run.timed(Stage.TRANSLATE, lambda: to_schedule(hp, timed_plan))
     run.update(schedule=schedule)
+    about = translate.plan_context(
+        instruction=request.instruction, scene_spec=request.scene if isinstance(request.scene, str) else scene.name,
+        mode=request.mode.value, goals=request.goals or proposal.goals, terminal_actions=proposal.terminal_actions,
+        valid=validation.valid, validation=validation.message,
+        pddl_plan=[(a.time, str(a.action), a.subtask) for a in timed_plan])
     try:  # the translator re-checks skills and robots: a schedule that slipped past them is a recorded failure
-        document = translate.plan_document(schedule, team, scene.name)
+        document = translate.plan_document(schedule, team, scene.name, about)
     except InputError as exc:
         return run.fail(Stage.TRANSLATE, str(exc)), _calls(artefacts, log)
     artefacts["plan.json"] = json.dumps(document, indent=2, sort_keys=True) + "\n"
@@ -201,7 +216,7 @@ def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
 
     # execute, score
     if request.execute:
-        sim = simulator or _simulator(request, len(team))
+        sim = simulator or make_simulator(request.sim, len(team), thor_platform=request.thor_platform)
         try:
             execution = run.timed(Stage.EXECUTE, lambda: execute(schedule, sim, scene, team,
                                                                  force_action=request.force_action))
@@ -280,6 +295,31 @@ def _planner_producer(filtered: FilteredProblem, grounded: GroundedTask, request
     return produce
 
 
+Producer = Callable[[Subtask, tuple[str, ...], State], tuple[GroundAction, ...] | str]
+
+
+def _recorded(produce: Producer, filtered: FilteredProblem, grounded: GroundedTask, artefacts: Artefacts) -> Producer:
+    """``produce``, keeping each subtask's PDDL problem and plan as artefacts (as LaMMA-P logs them).
+
+    The problem is the filtered one from the state the subtask starts in, with only its robots and its goal;
+    the plan is the one first produced for it (``subtask-ID.plan``, in Fast Downward's ``sas_plan`` form).
+    """
+    hp = grounded.hp
+    team = sorted(o.name for o in filtered.problem.objects if o.type == "robot")
+
+    def produce_and_keep(subtask: Subtask, robots: tuple[str, ...], state: State) -> tuple[GroundAction, ...] | str:
+        produced = produce(subtask, robots, state)
+        chosen = [hp.pddl_names[r] for r in robots if r in hp.pddl_names]
+        problem = restricted_problem(filtered.problem, state, chosen, team, subtask.goal)
+        name = re.sub(r"[^\w.-]", "_", subtask.id)
+        artefacts[f"subtask-{name}.problem.pddl"] = problem_to_pddl(replace(problem, name=f"{problem.name}-{name}"))
+        artefacts[f"subtask-{name}.plan"] = (sas_plan_text(produced) if not isinstance(produced, str)
+                                             else f"; no plan: {produced}\n")
+        return produced
+
+    return produce_and_keep
+
+
 def _model_producer(filtered: FilteredProblem, grounded: GroundedTask, plans: dict[str, SubtaskPlan]
                     ) -> Callable[[Subtask, tuple[str, ...], State], tuple[GroundAction, ...] | str]:
     def produce(subtask: Subtask, robots: tuple[str, ...], state: State) -> tuple[GroundAction, ...] | str:
@@ -291,15 +331,16 @@ def _model_producer(filtered: FilteredProblem, grounded: GroundedTask, plans: di
     return produce
 
 
-def _simulator(request: PlanRequest, agents: int) -> Simulator:
-    if request.sim == "thor":
+def make_simulator(sim: str, agents: int, *, thor_platform: str = "auto") -> Simulator:
+    """A connected simulator by name: ``thorsim`` (our emulator) or ``thor`` (real AI2-THOR on ``thor_platform``)."""
+    if sim == "thor":
         from scaleplan.sim.thor import ThorBackend
 
-        backend = ThorBackend(agent_count=agents)
+        backend = ThorBackend(agent_count=agents, platform=thor_platform)
         backend.connect()
         return backend
-    if request.sim != "thorsim":
-        raise InputError(f"unknown simulator {request.sim!r}: choose thorsim or thor")
+    if sim != "thorsim":
+        raise InputError(f"unknown simulator {sim!r}: choose thorsim or thor")
     from scaleplan.sim.thorsim import ThorSim
 
     return ThorSim(agent_count=agents)

@@ -20,6 +20,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Sequence
 from pathlib import Path
 
 from scaleplan.pddl.model import Domain, Problem
@@ -68,6 +69,16 @@ def parse_sas_plan(text: str) -> tuple[GroundAction, ...]:
     (GroundAction(name='pick', args=('robot1', 'apple')), GroundAction(name='put', args=('robot1', 'apple', 'fridge')))
     """
     return tuple(GroundAction.parse(line) for line in text.splitlines() if line.strip() and not line.startswith(";"))
+
+
+def sas_plan_text(plan: Sequence[GroundAction]) -> str:
+    """A plan in Fast Downward's ``sas_plan`` form (what :func:`parse_sas_plan` reads).
+
+    >>> print(sas_plan_text([GroundAction("pick", ("robot1", "apple"))]), end="")
+    (pick robot1 apple)
+    ; cost = 1 (unit cost)
+    """
+    return "".join(f"{a}\n" for a in plan) + f"; cost = {len(plan)} (unit cost)\n"
 
 
 def run_fast_downward(domain_text: str, problem_text: str, *, driver_options: tuple[str, ...] = (),

@@ -50,6 +50,8 @@ class SkillRecord:
     error: str = ""
     primitives: tuple[str, ...] = ()
     object_ids: tuple[str, ...] = ()
+    robot_position: tuple[float, float, float] | None = None
+    """Where the robot stands after the step (the simulator's agent position), if the simulator says."""
 
     def __post_init__(self) -> None:
         if self.success and self.error:
@@ -65,6 +67,8 @@ class ExecutionResult:
     records: tuple[SkillRecord, ...]
     final_objects: tuple[Mapping[str, object], ...]
     cleaned: frozenset[str]
+    start_positions: tuple[tuple[float, float, float] | None, ...] = ()
+    """Each robot's position when the episode started, in team order."""
 
     @property
     def attempted(self) -> int:
@@ -191,7 +195,8 @@ def _run_time_index(
         for partner in partners:
             error = "" if lead_record.success else f"joint {step.skill} led by {lead.name}: {lead_record.error}"
             done[partner] = SkillRecord(partner, lead_record.success, error, (), lead_record.object_ids)
-    return [done[s] for s in steps]
+    return [replace(done[s], robot_position=runner.robot_position(robots[s.robot][0])) if s.robot in robots
+            else done[s] for s in steps]
 
 
 def _snapshot(meta: Mapping[str, object]) -> Mapping[str, object]:
@@ -222,10 +227,11 @@ def execute(
         )
     robots = {robot.name: (index, robot) for index, robot in enumerate(team)}
     runner = SkillRunner(sim, force_action=force_action)
+    starts = tuple(runner.robot_position(index) for index in range(len(team)))
     ordered = execution_order(schedule, team)
     records: list[SkillRecord] = []
     for time in sorted({s.time for s in ordered}):
         records += _run_time_index(runner, tuple(s for s in ordered if s.time == time), robots)
     objects = sim.last_event.metadata.get("objects", [])
     final = tuple(_snapshot(o) for o in objects if isinstance(o, Mapping))
-    return ExecutionResult(tuple(records), final, frozenset(sim.cleaned_objects()))
+    return ExecutionResult(tuple(records), final, frozenset(sim.cleaned_objects()), starts)

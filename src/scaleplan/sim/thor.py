@@ -45,8 +45,8 @@ _TELEPORT_TRIES = 8
 
 WHAT_TO_TRY = (
     "what to try: install the extra with pip install 'scaleplan[thor]'; on a headless machine with a GPU use "
-    "platform 'cloud' (AI2-THOR CloudRendering, needs Vulkan); with a screen set DISPLAY and use platform 'x11'; "
-    "or run the built-in emulator instead with --sim thorsim"
+    "--thor-platform cloud (AI2-THOR CloudRendering, needs Vulkan); with a screen set DISPLAY and use "
+    "--thor-platform x11; or run the built-in emulator instead with --sim thorsim"
 )
 
 
@@ -139,7 +139,7 @@ class ThorBackend:
             choice = "x11" if os.environ.get("DISPLAY") else "cloud"
         if choice == "x11":
             if not os.environ.get("DISPLAY"):
-                raise _unavailable("platform 'x11' needs an X display, but DISPLAY is not set")
+                raise _unavailable("--thor-platform x11 needs an X display, but DISPLAY is not set")
             return {}
         try:
             from ai2thor.platform import CloudRendering

@@ -1,0 +1,102 @@
+"""Start-up: wall and CPU time of short ``scaleplan`` commands, each a fresh process.
+
+    .venv/bin/python benchmarks/startup.py [--repeat 7]
+
+Every command runs once to warm the caches (byte code, the parsed built-in domain, lark's grammar),
+then ``--repeat`` times; the table gives the median wall time, the fastest and slowest run, and the
+median CPU time (user + system) of the process. Byte code is written and used as an installed package
+would (``PYTHONDONTWRITEBYTECODE`` is removed from the commands' environment). The last two rows are
+one process calling :func:`scaleplan.plan` twice: the first call pays for whatever loads once per
+process (language models of the offline reasoner, if it has any), the second is the pipeline alone.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import resource
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+DEMO = "Put the apple in the fridge and switch off the light"
+BIN = Path(sys.executable).parent
+SCALEPLAN = str(BIN / "scaleplan")
+PYTHON = sys.executable
+
+IN_PROCESS = f"""
+import time
+import scaleplan
+start = time.perf_counter()
+scaleplan.plan({DEMO!r}, execute=True)
+first = time.perf_counter()
+scaleplan.plan({DEMO!r}, execute=True)
+second = time.perf_counter()
+print(first - start, second - first)
+"""
+
+COMMANDS: list[tuple[str, list[str], str]] = [
+    ("scaleplan --version", [SCALEPLAN, "--version"], "< 0.3 s"),
+    ("scaleplan --help", [SCALEPLAN, "--help"], ""),
+    ('python -c "import scaleplan"', [PYTHON, "-c", "import scaleplan"], ""),
+    ("scaleplan graph --domain household", [SCALEPLAN, "graph", "--domain", "household"], ""),
+    ("scaleplan plan DEMO (offline)", [SCALEPLAN, "plan", DEMO], ""),
+    ("scaleplan plan DEMO --execute (the demo)", [SCALEPLAN, "plan", DEMO, "--execute"], "< 0.8 s"),
+    ('python -c "import openai" (paid only with --llm openai:...)', [PYTHON, "-c", "import openai"], ""),
+]
+
+
+def environment() -> dict[str, str]:
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    env["COLUMNS"] = "120"
+    return env
+
+
+def run_once(command: list[str], env: dict[str, str]) -> tuple[float, float, str]:
+    """(wall seconds, CPU seconds, stdout) of one run; a failing command stops the benchmark."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    start = time.perf_counter()
+    done = subprocess.run(command, capture_output=True, text=True, env=env, check=False)
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if done.returncode != 0:
+        raise SystemExit(f"{' '.join(command)} exited {done.returncode}: {done.stderr[-500:]}")
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, cpu, done.stdout
+
+
+def seconds(value: float) -> str:
+    return f"{value:.3f}"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=7, help="timed runs per command (default 7; at least 5)")
+    args = parser.parse_args()
+    if args.repeat < 5:
+        parser.error("--repeat must be at least 5 (the table reports medians)")
+    env = environment()
+    print(f"{args.repeat} runs each after one warm-up; {os.cpu_count()} CPUs; load average "
+          f"{os.getloadavg()[0]:.2f} at the start\n")
+    print("| command | median wall s | fastest | slowest | median CPU s | target |")
+    print("|---|---|---|---|---|---|")
+    for label, command, target in COMMANDS:
+        run_once(command, env)
+        runs = [run_once(command, env) for _ in range(args.repeat)]
+        walls = [w for w, _, _ in runs]
+        cpus = [c for _, c, _ in runs]
+        print(f"| `{label}` | {seconds(statistics.median(walls))} | {seconds(min(walls))} | "
+              f"{seconds(max(walls))} | {seconds(statistics.median(cpus))} | {target} |", flush=True)
+    run_once([PYTHON, "-c", IN_PROCESS], env)
+    pairs = [run_once([PYTHON, "-c", IN_PROCESS], env)[2].split() for _ in range(args.repeat)]
+    for index, label in enumerate(("first scaleplan.plan() in a process", "second scaleplan.plan(), same process")):
+        values = [float(p[index]) for p in pairs]
+        print(f"| {label} | {seconds(statistics.median(values))} | {seconds(min(values))} | "
+              f"{seconds(max(values))} | | |")
+    print(f"\nload average {os.getloadavg()[0]:.2f} at the end")
+
+
+if __name__ == "__main__":
+    main()
