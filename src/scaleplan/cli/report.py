@@ -1,8 +1,8 @@
 """Print the tables of a benchmark run directory and write them there as Markdown and CSV.
 
 Example:
-  scaleplan report runs/mat2r          # prints Tables II-IV, clutter, failures;
-                                       # writes runs/mat2r/report.md and runs/mat2r/<table>.csv
+  scaleplan report runs/mat2r          # prints Tables II-IV, clutter, failures; writes runs/mat2r/report.md,
+                                       # report.html (bar charts, clutter curve) and <table>.csv
 
 Filters: --methods a,b and --llm SPEC keep only those jobs.
 """
@@ -13,14 +13,16 @@ import argparse
 import json
 from pathlib import Path
 
-from rich.console import Console
 from rich.table import Table as RichTable
 
 from scaleplan.bench.report import Table, build_tables, report_markdown, shows_paper
 from scaleplan.bench.store import TASK_FILES_META, open_results
+from scaleplan.cli.output import stdout_console
 from scaleplan.errors import InputError
+from scaleplan.pages.bench_page import bench_page
 
 REPORT_FILE = "report.md"
+PAGE_FILE = "report.html"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -28,7 +30,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("directory", type=Path, help="a run directory written by scaleplan bench --out")
     parser.add_argument("--methods", default=None, help="only these methods (comma-separated)")
     parser.add_argument("--llm", default=None, help="only jobs run with this model spec")
-    parser.add_argument("--no-write", action="store_true", help="print only; do not write report.md and CSV files")
+    parser.add_argument("--no-write", action="store_true",
+                        help="print only; do not write report.md, report.html and CSV files")
     parser.add_argument("--max-failures", type=int, default=60, help="failure rows to print (all are written)")
 
 
@@ -57,10 +60,9 @@ def run(args: argparse.Namespace) -> int:
         jobs = [j for j in jobs if j.key.llm == args.llm]
     if not jobs:
         raise InputError(f"{args.directory}: no stored job matches the filters")
-    tables = build_tables(jobs, paper=shows_paper(json.loads(task_files) if task_files else None))
-    console = Console()
-    if not console.is_terminal:
-        console = Console(width=200)  # piped or redirected: keep table rows on one line
+    paper = shows_paper(json.loads(task_files) if task_files else None)
+    tables = build_tables(jobs, paper=paper)
+    console = stdout_console()
     for table in tables:
         console.print(_rich(table, args.max_failures if table.name == "failures" else None))
         for note in table.notes:
@@ -69,11 +71,12 @@ def run(args: argparse.Namespace) -> int:
     if not args.no_write:
         try:
             (args.directory / REPORT_FILE).write_text(report_markdown(tables, jobs), encoding="utf-8")
+            (args.directory / PAGE_FILE).write_text(bench_page(jobs, paper=paper), encoding="utf-8")
             for table in tables:
                 (args.directory / f"{table.name}.csv").write_text(table.to_csv(), encoding="utf-8")
         except OSError as exc:
             raise InputError(f"cannot write the report files to {args.directory}: {exc}; pass --no-write "
                              "to print only") from None
-        console.print(f"[dim]wrote {REPORT_FILE} and {', '.join(t.name + '.csv' for t in tables)} "
+        console.print(f"[dim]wrote {REPORT_FILE}, {PAGE_FILE} and {', '.join(t.name + '.csv' for t in tables)} "
                       f"to {args.directory}[/dim]", highlight=False)
     return 0

@@ -58,7 +58,7 @@ def bar_chart(title: str, groups: Sequence[tuple[str, Series]], *, unit: str = "
     series = list(dict.fromkeys(name for _, values in groups for name, _ in values))
     values = [v for _, vs in groups for _, v in vs if v is not None]
     top = maximum if maximum is not None else max(values, default=1.0) * 1.1 or 1.0
-    height, left, bottom, head = 260.0, 48.0, 40.0, 44.0
+    height, left, bottom, head = 270.0, 48.0, 40.0, 58.0
     plot_h = height - bottom - head
     group_w = (width - left - 10) / max(len(groups), 1)
     bar_w = min(28.0, (group_w - 12) / max(len(series), 1))
@@ -88,10 +88,10 @@ def bar_chart(title: str, groups: Sequence[tuple[str, Series]], *, unit: str = "
 
 
 def line_chart(title: str, xs: Sequence[float], lines: Sequence[tuple[str, Points]], *, unit: str = "",
-               x_label: str = "", width: float = 520) -> str:
-    """Lines over shared x values (drawn evenly spaced, labelled with the values); a None value breaks no line."""
+               x_label: str = "", maximum: float | None = None, width: float = 520) -> str:
+    """Lines over shared x values (drawn evenly spaced, labelled with the values); None values are left out."""
     values = [v for _, vs in lines for _, v in vs if v is not None]
-    top = max(values, default=1.0) * 1.1 or 1.0
+    top = maximum if maximum is not None else max(values, default=1.0) * 1.1 or 1.0
     height, left, bottom, head = 240.0, 52.0, 44.0, 44.0
     plot_h, plot_w = height - bottom - head, width - left - 20
     parts = [text(left, 18, title, size=14, weight="bold")]
