@@ -35,7 +35,8 @@ def browser() -> str:
 
 def render(browser: str, page: Path, shot: Path) -> tuple[str, str]:
     """(DOM after load, browser log) of ``page``; its screenshot is written to ``shot``."""
-    flags = ["--headless=new", "--no-sandbox", "--disable-gpu", "--hide-scrollbars", "--window-size=1200,2400", "--force-device-scale-factor=0.5",
+    flags = ["--headless=new", "--no-sandbox", "--disable-gpu", "--hide-scrollbars", "--window-size=1200,2400",
+             "--force-device-scale-factor=0.5",  # a quarter of the pixels to decode; flat colours stay exact
              "--enable-logging=stderr", "--v=0", "--no-first-run", f"--user-data-dir={shot.parent / 'profile'}"]
     done = subprocess.run([browser, *flags, f"--screenshot={shot}", "--dump-dom", page.as_uri()],
                           capture_output=True, text=True, timeout=120)
