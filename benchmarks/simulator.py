@@ -1,6 +1,6 @@
 """ThorSim speed: primitive steps per second.
 
-    SCALEPLAN_DATA=/work/shared/data .venv/bin/python benchmarks/simulator.py [--steps N] [--scene FloorPlan1]
+    SCALEPLAN_DATA=/path/to/data .venv/bin/python benchmarks/simulator.py [--steps N] [--scene FloorPlan1]
 
 Rows: a real AI2-THOR scene (FloorPlan1 from the data directory, else the built-in
 kitchen) with 4 agents, and the same scene with 5000 clutter objects. The action mix

@@ -1,7 +1,7 @@
 """Run benchmark tasks with one or more methods; results go to DIR/results.sqlite as each job finishes.
 
 Examples:
-  scaleplan --data-dir /work/shared/data bench --tasks /work/shared/data/benchmarks/mat2-thor-r.jsonl \\
+  scaleplan bench --tasks $SCALEPLAN_DATA/benchmarks/mat2-thor-r.jsonl \\
       --methods scale-plan,verified,no-ef,no-ef+jtp,offline-fd --out runs/mat2r
   scaleplan bench --tasks tasks.jsonl --methods all --llm openai:gpt-4o-mini --base-url http://localhost:8000/v1
   scaleplan bench --tasks tasks.jsonl --methods scale-plan,no-ef --clutter 0,100,1000 --out runs/clutter
@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import time
 from pathlib import Path
 
 from rich.console import Console
@@ -24,6 +25,7 @@ from scaleplan.bench.datasets import load_tasks, select
 from scaleplan.bench.jobs import JobResult, JobStatus
 from scaleplan.bench.methods import METHODS, parse_methods
 from scaleplan.bench.runner import BenchConfig, default_workers, parse_counts, run_bench
+from scaleplan.cli.output import PIPED_WIDTH, stdout_console
 from scaleplan.errors import InputError
 from scaleplan.llm import add_model_arguments, make_model
 
@@ -54,7 +56,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="seconds per job before it is stopped and stored as a timeout (default 600)")
     parser.add_argument("--retry-errors", action="store_true",
                         help="run again the jobs stored as errors (exceptions inside a job)")
-    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+    parser.add_argument("--quiet", action="store_true",
+                        help="no progress (a bar on a terminal, else one line per finished job on stderr)")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -85,6 +88,10 @@ def run(args: argparse.Namespace) -> int:
         retry_errors=args.retry_errors,
     )
     show = console.is_terminal and not args.quiet
+    lines = not console.is_terminal and not args.quiet  # a log, not a terminal: one plain line per finished job
+    log = Console(stderr=True, width=PIPED_WIDTH, soft_wrap=True, no_color=True, highlight=False)
+    counts = {"done": 0, "total": 0}
+    began = time.monotonic()
     progress = Progress(
         TextColumn("[bold]bench[/bold]"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[last]}"),
         TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(),
@@ -94,16 +101,24 @@ def run(args: argparse.Namespace) -> int:
 
     def started(todo: int, already: int) -> None:
         progress.update(bar, total=todo)
+        counts["total"] = todo
         if already:
             console.print(f"resuming: {already} job(s) already in {args.out}", highlight=False)
+        if lines:
+            log.print(f"bench: {todo} job(s) to run", markup=False)
 
     def finished(result: JobResult) -> None:
         mark = "ok" if result.complete else result.status.value if result.status is not JobStatus.RAN else "unmet"
         progress.update(bar, advance=1, last=f"{result.key.task_id} {result.key.method}: {mark}")
+        counts["done"] += 1
+        if lines:
+            log.print(f"[{counts['done']}/{counts['total']}] {time.monotonic() - began:.0f} s  "
+                      f"{result.key.task_id} {result.key.method} clutter {result.key.clutter} "
+                      f"seed {result.key.seed}: {mark}", markup=False)
 
     with progress:
         summary = run_bench(tasks, config, args.out, on_start=started, on_result=finished)
-    out = Console()
+    out = stdout_console()
     out.print(
         f"{summary.total} job(s): {summary.already_done} already done, {summary.ran} ran, "
         f"{summary.errors} error(s), {summary.needs_model} need a model; results in {args.out}/results.sqlite",
