@@ -13,13 +13,10 @@ Exit codes: 0 every step succeeded and every goal is met; 2 bad input (not a rea
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
-from scaleplan.cli.output import stdout_console
-from scaleplan.cli.plan import add_thor_platform, exit_code
+from scaleplan.cli.plan import add_thor_platform, report
 from scaleplan.pipeline.replay import execute_saved
-from scaleplan.pipeline.report import outcome_json, render_outcome, write_outputs
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -37,12 +34,4 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     outcome = execute_saved(args.plan, sim=args.sim, thor_platform=args.thor_platform,
                             force_action=not args.no_force)
-    written = write_outputs(args.out, outcome) if args.out is not None else ()
-    console = stdout_console()
-    if args.json:
-        console.print_json(json.dumps(outcome_json(outcome)))
-    else:
-        render_outcome(console, outcome)
-        if written:
-            console.print(f"[dim]wrote {', '.join(written)} to {args.out}[/dim]")
-    return exit_code(outcome)
+    return report(outcome, args.out, as_json=args.json)

@@ -99,12 +99,17 @@ def run(args: argparse.Namespace) -> int:
         llm_timeout=args.llm_timeout,
     )
     outcome, _ = plan_instruction(request)
-    written = write_outputs(args.out, outcome) if args.out is not None else ()
+    return report(outcome, args.out, as_json=args.json)
+
+
+def report(outcome: PlanOutcome, out: Path | None, *, as_json: bool) -> int:
+    """Write the files of ``--out`` (if given), print the outcome (text or JSON), return the exit code."""
+    written = write_outputs(out, outcome) if out is not None else ()
     console = stdout_console()
-    if args.json:
+    if as_json:
         console.print_json(json.dumps(outcome_json(outcome)))
     else:
         render_outcome(console, outcome)
-        if args.out is not None:
-            console.print(f"[dim]wrote {', '.join(written)} to {args.out}[/dim]")
+        if written:
+            console.print(f"[dim]wrote {', '.join(written)} to {out}[/dim]")
     return exit_code(outcome)
