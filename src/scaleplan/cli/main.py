@@ -25,6 +25,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "validate": ("scaleplan.cli.validate", "check a plan (plan.json or sas_plan) against a PDDL domain and problem"),
     "bench": ("scaleplan.cli.bench", "run benchmark tasks with one or more methods"),
     "report": ("scaleplan.cli.report", "print tables from a benchmark run directory"),
+    "serve": ("scaleplan.cli.serve", "serve POST /plan over HTTP on this machine, kept warm between calls"),
 }
 
 
