@@ -5,14 +5,17 @@
 Every command runs once to warm the caches (byte code, the parsed built-in domain, lark's grammar),
 then ``--repeat`` times; the table gives the median wall time, the fastest and slowest run, and the
 median CPU time (user + system) of the process. Byte code is written and used as an installed package
-would (``PYTHONDONTWRITEBYTECODE`` is removed from the commands' environment). The last two rows are
-one process calling :func:`scaleplan.plan` twice: the first call pays for whatever loads once per
-process (language models of the offline reasoner, if it has any), the second is the pipeline alone.
+would (``PYTHONDONTWRITEBYTECODE`` is removed from the commands' environment). Then one process calls
+:func:`scaleplan.plan` twice: the first call pays for whatever loads once per process (language models of
+the offline reasoner, if it has any), the second is the pipeline alone. The last row is the demo request
+sent to a warm ``scaleplan serve`` over HTTP (its first request, which waits for the worker, not counted).
 """
 
 from __future__ import annotations
 
 import argparse
+import http.client
+import json
 import os
 import resource
 import statistics
@@ -91,11 +94,40 @@ def main() -> None:
               f"{seconds(max(walls))} | {seconds(statistics.median(cpus))} | {target} |", flush=True)
     run_once([PYTHON, "-c", IN_PROCESS], env)
     pairs = [run_once([PYTHON, "-c", IN_PROCESS], env)[2].split() for _ in range(args.repeat)]
-    for index, label in enumerate(("first scaleplan.plan() in a process", "second scaleplan.plan(), same process")):
+    for index, label in enumerate(("first scaleplan.plan() in a process (imports the pipeline)",
+                                   "second scaleplan.plan(), same process")):
         values = [float(p[index]) for p in pairs]
         print(f"| {label} | {seconds(statistics.median(values))} | {seconds(min(values))} | "
               f"{seconds(max(values))} | | |")
+    served = serve_times(env, args.repeat)
+    print(f"| POST /plan to a warm `scaleplan serve` (--execute) | {seconds(statistics.median(served))} | "
+          f"{seconds(min(served))} | {seconds(max(served))} | | |")
     print(f"\nload average {os.getloadavg()[0]:.2f} at the end")
+
+
+def serve_times(env: dict[str, str], repeat: int) -> list[float]:
+    """Wall seconds of POST /plan (the demo, executed) to a warm ``scaleplan serve``, one request at a time."""
+    server = subprocess.Popen([SCALEPLAN, "serve", "--port", "0"], env=env, stderr=subprocess.PIPE, text=True)
+    try:
+        assert server.stderr is not None
+        banner = server.stderr.readline()
+        port = int(banner.split("http://127.0.0.1:")[1].split()[0])
+        body = json.dumps({"instruction": DEMO, "execute": True})
+        times = []
+        for _ in range(repeat + 1):  # the first waits for the worker's start and warm-up: not counted
+            connection = http.client.HTTPConnection("127.0.0.1", port, timeout=600)
+            start = time.perf_counter()
+            connection.request("POST", "/plan", body=body, headers={"Content-Type": "application/json"})
+            answer = connection.getresponse()
+            answer.read()
+            times.append(time.perf_counter() - start)
+            connection.close()
+            if answer.status != 200:
+                raise SystemExit(f"POST /plan answered {answer.status}")
+        return times[1:]
+    finally:
+        server.terminate()
+        server.wait(30)
 
 
 if __name__ == "__main__":

@@ -33,11 +33,16 @@ def test_plan_json_records_what_the_plan_is_for(saved: Path) -> None:
     assert {p["subtask"] for p in plan["pddl_plan"]} == {"s1", "s2"}
 
 
-def test_trace_has_every_executed_step_with_where_the_robot_stood(saved: Path) -> None:
+def test_trace_has_every_executed_step_with_where_the_robot_stood_and_what_changed(saved: Path) -> None:
     lines = [json.loads(x) for x in (saved / "trace.jsonl").read_text().splitlines()]
     assert len(lines) == 8 and all(x["success"] for x in lines)
     assert all(len(x["robot_position"]) == 3 for x in lines)
     assert {x["robot"] for x in lines} == {"robot1", "robot2"}
+    put = next(x for x in lines if x["skill"] == "PutObject")
+    apple = next(oid for oid in put["state_after"] if oid.startswith("Apple"))
+    assert put["state_after"][apple]["parentReceptacles"][0].startswith("Fridge")
+    switch = next(x for x in lines if x["skill"] == "SwitchOff")
+    assert next(iter(switch["state_after"].values()))["isToggled"] is False
 
 
 def test_execute_replays_the_saved_plan_and_scores_it(saved: Path, tmp_path: Path,

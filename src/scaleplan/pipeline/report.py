@@ -126,7 +126,8 @@ def render_outcome(console: Console, outcome: PlanOutcome) -> None:
 
 
 def trace_jsonl(execution: ExecutionResult) -> str:
-    """The execution trace, one attempted skill a line: step, success, error, primitives sent, objects used."""
+    """The execution trace, one attempted skill a line: step, success, error, primitives sent, objects used,
+    where the robot stood after it and the state of the objects it used after its time index."""
     lines = []
     for record in execution.records:
         step = record.step
@@ -140,6 +141,8 @@ def trace_jsonl(execution: ExecutionResult) -> str:
             "primitives": list(record.primitives),
             "object_ids": list(record.object_ids),
             "robot_position": None if record.robot_position is None else list(record.robot_position),
+            "state_after": {oid: {k: list(v) if isinstance(v, tuple) else v for k, v in fields}
+                            for oid, fields in record.state_after},
         }
         lines.append(json.dumps(entry, sort_keys=True))
     return "".join(line + "\n" for line in lines)

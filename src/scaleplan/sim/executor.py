@@ -52,6 +52,8 @@ class SkillRecord:
     object_ids: tuple[str, ...] = ()
     robot_position: tuple[float, float, float] | None = None
     """Where the robot stands after the step (the simulator's agent position), if the simulator says."""
+    state_after: tuple[tuple[str, tuple[tuple[str, object], ...]], ...] = ()
+    """The state fields (:data:`STATE_FIELDS`) of the objects the step used, after its time index."""
 
     def __post_init__(self) -> None:
         if self.success and self.error:
@@ -105,6 +107,15 @@ def execution_order(schedule: Schedule, team: Team) -> tuple[Step, ...]:
 
 
 JOINT_SKILLS = frozenset({"PickupObject", "PutObject"})
+
+STATE_FIELDS = ("isOpen", "isToggled", "isPickedUp", "parentReceptacles", "isSliced", "isCooked", "isDirty",
+                "isBroken", "isFilledWithLiquid", "temperature")
+"""The object metadata a trace keeps per step: what skills change."""
+
+
+def _state_of(meta: Mapping[str, object]) -> tuple[tuple[str, object], ...]:
+    return tuple((k, tuple(v) if isinstance(v, list) else v) for k in STATE_FIELDS if k in meta
+                 for v in (meta[k],))
 
 
 def _refusal(step: Step, robots: Mapping[str, tuple[int, Robot]]) -> str:
@@ -195,8 +206,16 @@ def _run_time_index(
         for partner in partners:
             error = "" if lead_record.success else f"joint {step.skill} led by {lead.name}: {lead_record.error}"
             done[partner] = SkillRecord(partner, lead_record.success, error, (), lead_record.object_ids)
-    return [replace(done[s], robot_position=runner.robot_position(robots[s.robot][0])) if s.robot in robots
-            else done[s] for s in steps]
+    used = {oid for record in done.values() for oid in record.object_ids}
+    after = {str(o["objectId"]): _state_of(o) for o in runner.objects() if o["objectId"] in used} if used else {}
+
+    def finished(step: Step) -> SkillRecord:
+        record = done[step]
+        position = runner.robot_position(robots[step.robot][0]) if step.robot in robots else None
+        return replace(record, robot_position=position,
+                       state_after=tuple((oid, after[oid]) for oid in record.object_ids if oid in after))
+
+    return [finished(s) for s in steps]
 
 
 def _snapshot(meta: Mapping[str, object]) -> Mapping[str, object]:
