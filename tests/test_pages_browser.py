@@ -136,3 +136,4 @@ def test_action_graph_page_renders(browser: str, tmp_path: Path) -> None:
     assert dom.count('class="strict-edge"') == len(graph.strict_edges)
     assert dom.count('class="relaxed-edge"') == len(graph.relaxed_edges)
     check_screenshot(tmp_path / "graph.png", ["#333333"])
+

@@ -38,7 +38,7 @@ def gantt_svg(outcome: PlanOutcome) -> str:
     robots = sorted({*schedule.robots, *(r for a in assignment.values() for r in a.robots)})
     failed = {r.step: r.error for r in outcome.execution.failures} if outcome.execution is not None else {}
     span = max(schedule.makespan, 1)
-    left, lane_h, head = 90.0, 40.0, 56.0
+    left, lane_h, head = 90.0, 48.0, 56.0
     unit = max(60.0, min(150.0, 900.0 / span))
     width = left + unit * span + 20
     height = head + lane_h * len(robots) + 34
@@ -52,7 +52,8 @@ def gantt_svg(outcome: PlanOutcome) -> str:
     skills = list(dict.fromkeys(s.skill for s in schedule.steps))
     key, key_w = legend([(k, skill_colour(k)) for k in skills], 8, 40)
     parts.append(key)
-    parts.append(text(8 + key_w + 12, 40, "hatched: idle; red outline ✗: failed in execution", size=11, css="dim"))
+    parts.append(text(8 + key_w + 12, 40, "hatched: idle; red outline ✗: failed in execution; brackets: subtasks; "
+                      "arrows: waits for", size=11, css="dim"))
     lane_of = {r: i for i, r in enumerate(robots)}
     for robot, i in lane_of.items():
         y = head + i * lane_h
@@ -65,44 +66,72 @@ def gantt_svg(outcome: PlanOutcome) -> str:
                      'class="grid"/>')
         if t < span:
             parts.append(text(x + unit / 2, head + lane_h * len(robots) + 16, f"t={t}", anchor="middle", size=10))
+    box_h = lane_h - 20
     for step in schedule.steps:
-        x, y = left + step.time * unit + 2, head + lane_of[step.robot] * lane_h + 4
+        x, y = left + step.time * unit + 2, head + lane_of[step.robot] * lane_h + 14
         error = failed.get(step)
         outline = ' class="step failed"' if error is not None else ' class="step"'
         tip = f"{step}" + (f" - FAILED: {error}" if error is not None else "")
-        parts.append(f'<rect{outline} x="{x:.1f}" y="{y:.1f}" width="{unit - 4:.1f}" height="{lane_h - 8:.1f}" '
+        parts.append(f'<rect{outline} x="{x:.1f}" y="{y:.1f}" width="{unit - 4:.1f}" height="{box_h:.1f}" '
                      f'rx="4" fill="{skill_colour(step.skill)}"><title>{esc(tip)}</title></rect>')
         label = _short(step)
         room = int((unit - 10) / 6)
-        parts.append(text(x + 4, y + (lane_h - 8) / 2 + 4, label if len(label) <= room else label[: room - 1] + "…",
+        parts.append(text(x + 4, y + box_h / 2 + 4, label if len(label) <= room else label[: room - 1] + "…",
                           size=10, css="on-bar"))
         if error is not None:
-            parts.append(text(x + unit - 10, y + 12, "✗", anchor="middle", size=13, weight="bold", css="bad"))
+            parts.append(text(x + unit - 12, y + 12, "✗", anchor="middle", size=14, weight="bold", css="bad"))
+    parts.extend(_subtask_labels(outcome, lane_of, left, unit, head, lane_h))
     parts.extend(_dependency_arrows(outcome, lane_of, left, unit, head, lane_h))
+    width = max(width, 8 + key_w + 12 + 560)  # room for the legend line
     return svg(width, height, "".join(parts), label="Gantt chart", css_class="gantt")
+
+
+def _subtask_spans(outcome: PlanOutcome, lane_of: Mapping[str, int]) -> dict[str, tuple[int, int, int]]:
+    """Each subtask's first and last schedule time and its lane (its first robot's)."""
+    times: dict[str, list[int]] = {}
+    lanes: dict[str, list[int]] = {}
+    for time, robot, subtask in outcome.step_subtasks:
+        if robot in lane_of:
+            times.setdefault(subtask, []).append(time)
+            lanes.setdefault(subtask, []).append(lane_of[robot])
+    return {subtask: (min(ts), max(ts), min(lanes[subtask])) for subtask, ts in times.items()}
+
+
+def _subtask_labels(outcome: PlanOutcome, lane_of: Mapping[str, int], left: float, unit: float, head: float,
+                    lane_h: float) -> list[str]:
+    """A bracket over each subtask's span in its lane, with its id, so a lane's subtasks can be told apart."""
+    marks = []
+    for subtask, (first, last, lane) in sorted(_subtask_spans(outcome, lane_of).items()):
+        x1, x2, y = left + first * unit + 3, left + (last + 1) * unit - 3, head + lane * lane_h + 10
+        marks.append(f'<path class="subtask-span" d="M{x1:.1f},{y + 2:.1f} V{y:.1f} H{x2:.1f} V{y + 2:.1f}" '
+                     f'fill="none" stroke="#666" stroke-width="1"/>')
+        marks.append(text(x1 + 2, y - 1, subtask, size=9, css="dim"))
+    return marks
 
 
 def _dependency_arrows(outcome: PlanOutcome, lane_of: Mapping[str, int], left: float, unit: float, head: float,
                        lane_h: float) -> list[str]:
-    times: dict[str, list[int]] = {}
-    for timed in outcome.timed_plan:
-        times.setdefault(timed.subtask, []).append(timed.time)
-    assignment = outcome.allocation.assignment if outcome.allocation is not None else {}
-
-    def lane(subtask: str) -> int | None:
-        robots = [r for r in assignment[subtask].robots if r in lane_of] if subtask in assignment else []
-        return lane_of[robots[0]] if robots else None
-
+    """An arrow from each subtask's last step to the first step of each subtask that waits for it (one that starts
+    right after it in the same lane needs none: the bracket order shows it)."""
+    spans = _subtask_spans(outcome, lane_of)
     arrows = []
     for subtask in outcome.subtasks:
         for before in subtask.depends_on:
-            a, b = lane(before), lane(subtask.id)
-            if a is None or b is None or before not in times or subtask.id not in times:
+            if before not in spans or subtask.id not in spans:
                 continue
-            x1, x2 = left + (max(times[before]) + 1) * unit - 2, left + min(times[subtask.id]) * unit + 2
-            y1, y2 = head + a * lane_h + lane_h / 2, head + b * lane_h + lane_h / 2
-            arrows.append(f'<path class="dependency" d="M{x1:.1f},{y1:.1f} C{x1 + 30:.1f},{y1:.1f} '
-                          f'{x2 - 30:.1f},{y2:.1f} {x2:.1f},{y2:.1f}" fill="none" stroke="#444" stroke-width="1.5" '
+            (_, last, a), (start, _, b) = spans[before], spans[subtask.id]
+            end = last + 1
+            if a == b and start <= end:
+                continue
+            x1, x2 = left + end * unit - 2, left + start * unit + 2
+            y1, y2 = head + a * lane_h + lane_h / 2 + 4, head + b * lane_h + lane_h / 2 + 4
+            if a == b:  # same lane, later: arc below the boxes
+                low = head + a * lane_h + lane_h - 2
+                shape = (f"M{x1:.1f},{low:.1f} C{x1 + 20:.1f},{low + 8:.1f} {x2 - 20:.1f},{low + 8:.1f} "
+                         f"{x2:.1f},{low:.1f}")
+            else:
+                shape = f"M{x1:.1f},{y1:.1f} C{x1 + 30:.1f},{y1:.1f} {x2 - 30:.1f},{y2:.1f} {x2:.1f},{y2:.1f}"
+            arrows.append(f'<path class="dependency" d="{shape}" fill="none" stroke="#444" stroke-width="1.5" '
                           f'marker-end="url(#dep-arrow)"><title>{esc(subtask.id)} waits for {esc(before)}</title>'
                           "</path>")
     return arrows

@@ -114,7 +114,16 @@ def grounded_steps(hp: HouseholdProblem, domain: Domain, plan: SubtaskPlan, robo
 
 def to_schedule(hp: HouseholdProblem, timed: Sequence[TimedAction]) -> Schedule:
     """Skill-level steps with scene ids; time indices holding only bookkeeping actions are dropped."""
-    steps: list[Step] = []
+    return Schedule(tuple(step for step, _ in _skill_steps(hp, timed)))
+
+
+def step_subtasks(hp: HouseholdProblem, timed: Sequence[TimedAction]) -> tuple[tuple[int, str, str], ...]:
+    """``(time, robot, subtask)`` of each step :func:`to_schedule` makes: which subtask a step serves."""
+    return tuple(sorted((step.time, step.robot, subtask) for step, subtask in _skill_steps(hp, timed)))
+
+
+def _skill_steps(hp: HouseholdProblem, timed: Sequence[TimedAction]) -> list[tuple[Step, str]]:
+    steps: list[tuple[Step, str]] = []
     index = -1
     last_time: int | None = None
     for entry in sorted(timed, key=lambda t: (t.time, t.action)):
@@ -124,5 +133,5 @@ def to_schedule(hp: HouseholdProblem, timed: Sequence[TimedAction]) -> Schedule:
         if entry.time != last_time:
             index += 1
             last_time = entry.time
-        steps += [Step(index, s.robot, s.skill, s.args) for s in produced]
-    return Schedule(tuple(steps))
+        steps += [(Step(index, s.robot, s.skill, s.args), entry.subtask) for s in produced]
+    return steps

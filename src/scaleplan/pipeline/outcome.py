@@ -140,6 +140,8 @@ class PlanOutcome:
     model_seconds: float = 0.0
     notes: tuple[str, ...] = ()
     """What the stages left out or assumed, in words (parts of the instruction not grounded, ...)."""
+    step_subtasks: tuple[tuple[int, str, str], ...] = ()
+    """``(time, robot, subtask)`` per schedule step: which subtask the step serves."""
     artefacts: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
     """The files of ``--out`` by name: plan.json, plan.py, domain.pddl, problem.pddl, calls.jsonl, ..."""
 

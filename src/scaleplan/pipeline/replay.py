@@ -50,7 +50,8 @@ def execute_saved(path: Path, *, sim: str = "thorsim", thor_platform: str = "aut
     saved = read_plan_file(path)
     scene = _scene(saved, path.parent)
     outcome = PlanOutcome(saved.instruction, scene.name, Mode.VERIFIED,
-                          proposal=Proposal(saved.goals, ()), schedule=saved.schedule,
+                          proposal=Proposal(saved.goals, saved.terminal_actions), schedule=saved.schedule,
+                          step_subtasks=saved.step_subtasks,
                           artefacts=MappingProxyType({"plan.json": path.read_text(encoding="utf-8")}))
     sim_used = simulator or make_simulator(sim, len(saved.team), thor_platform=thor_platform)
     started = time.perf_counter()

@@ -29,7 +29,7 @@ from scaleplan.pddl.write import domain_to_pddl, problem_to_pddl
 from scaleplan.pipeline import translate
 from scaleplan.pipeline.allocate import AllocationTask, Option, allocate
 from scaleplan.pipeline.decompose import decompose_offline
-from scaleplan.pipeline.integrate import grounded_steps, integrate, to_schedule
+from scaleplan.pipeline.integrate import grounded_steps, integrate, step_subtasks, to_schedule
 from scaleplan.pipeline.outcome import (
     Mode,
     PlanOutcome,
@@ -201,12 +201,13 @@ def _plan_instruction(request: PlanRequest, model: ChatModel | None,
 
     # translate
     schedule = run.timed(Stage.TRANSLATE, lambda: to_schedule(hp, timed_plan))
-    run.update(schedule=schedule)
+    run.update(schedule=schedule, step_subtasks=step_subtasks(hp, timed_plan))
     about = translate.plan_context(
         instruction=request.instruction, scene_spec=request.scene if isinstance(request.scene, str) else scene.name,
         mode=request.mode.value, goals=request.goals or proposal.goals, terminal_actions=proposal.terminal_actions,
         valid=validation.valid, validation=validation.message,
-        pddl_plan=[(a.time, str(a.action), a.subtask) for a in timed_plan])
+        pddl_plan=[(a.time, str(a.action), a.subtask) for a in timed_plan],
+        step_subtasks=run.outcome.step_subtasks)
     try:  # the translator re-checks skills and robots: a schedule that slipped past them is a recorded failure
         document = translate.plan_document(schedule, team, scene.name, about)
     except InputError as exc:

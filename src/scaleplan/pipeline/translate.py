@@ -27,7 +27,7 @@ from scaleplan.errors import InputError, ScaleplanError
 from scaleplan.planners.grounding import GroundAction
 from scaleplan.robots import SKILLS, Robot, Team, make_team
 from scaleplan.schedule import Schedule, Step
-from scaleplan.task import GoalEntry
+from scaleplan.task import GoalEntry, TerminalAction
 
 PLAN_FORMAT = "scaleplan-plan/2"
 """Version 2 added what the plan is for (instruction, scene as asked, goals, terminal actions), its validation
@@ -64,10 +64,12 @@ def plan_document(schedule: Schedule, team: Team, scene: str, about: Mapping[str
 
 def plan_context(*, instruction: str, scene_spec: str, mode: str, goals: Sequence[GoalEntry],
                  terminal_actions: Sequence[object], valid: bool, validation: str,
-                 pddl_plan: Sequence[tuple[int, str, str]]) -> dict[str, Any]:
+                 pddl_plan: Sequence[tuple[int, str, str]],
+                 step_subtasks: Sequence[tuple[int, str, str]] = ()) -> dict[str, Any]:
     """What a saved plan is for and how it was checked: the extra fields of ``plan.json``.
 
     ``pddl_plan`` is ``(time, ground action, subtask)`` per action; ``scaleplan validate`` replays it.
+    ``step_subtasks`` is ``(time, robot, subtask)`` per step (``step_subtasks`` in the file).
     """
     return {
         "created_by": f"scaleplan {__version__}",
@@ -78,6 +80,7 @@ def plan_context(*, instruction: str, scene_spec: str, mode: str, goals: Sequenc
         "terminal_actions": [str(a) for a in terminal_actions],
         "validation": {"valid": valid, "message": validation},
         "pddl_plan": [{"time": t, "action": a, "subtask": sub} for t, a, sub in pddl_plan],
+        "step_subtasks": [{"time": t, "robot": r, "subtask": sub} for t, r, sub in step_subtasks],
     }
 
 
@@ -91,6 +94,8 @@ class SavedPlan:
     goals: tuple[GoalEntry, ...]
     instruction: str
     pddl_plan: tuple[tuple[int, GroundAction], ...]
+    terminal_actions: tuple[TerminalAction, ...] = ()
+    step_subtasks: tuple[tuple[int, str, str], ...] = ()
 
 
 def read_plan_document(document: object, source: str) -> SavedPlan:
@@ -107,13 +112,16 @@ def read_plan_document(document: object, source: str) -> SavedPlan:
                       for s in document["steps"])
         goals = tuple(GoalEntry.from_json(g) for g in document.get("goals", []))
         pddl = tuple((int(p["time"]), GroundAction.parse(str(p["action"]))) for p in document.get("pddl_plan", []))
+        terminal = tuple(TerminalAction.parse(str(a)) for a in document.get("terminal_actions", []))
+        serves = tuple((int(x["time"]), str(x["robot"]), str(x["subtask"])) for x in document.get("step_subtasks", []))
         scene = str(document.get("scene_spec") or document["scene"])
         schedule = Schedule(steps)
         plan_document(schedule, robots, scene)  # the same skill and robot checks as when it was written
     except (KeyError, TypeError, ValueError, ScaleplanError) as exc:
         detail = f"missing field {exc}" if isinstance(exc, KeyError) else str(exc)
         raise InputError(f"{source}: not a readable scaleplan plan ({detail})") from None
-    return SavedPlan(scene, robots, schedule, goals, str(document.get("instruction", "")), pddl)
+    return SavedPlan(scene, robots, schedule, goals, str(document.get("instruction", "")), pddl, terminal,
+                     serves)
 
 
 def plan_script(schedule: Schedule, team: Team, scene: str) -> str:
