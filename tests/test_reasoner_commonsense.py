@@ -46,20 +46,28 @@ CASES: list[tuple[str, str, SceneSpec, tuple[str, ...]]] = [
      ("LightSwitch is OFF", "Laptop is ON", "Blinds is CLOSED")),
     ("darkness", "Could you make the room dark for my nap", "living_room", ("LightSwitch is OFF", "FloorLamp is OFF")),
     ("darkness", "Dim the lights, please", ("LightSwitch", "Blinds"), ("LightSwitch is OFF", "Blinds is CLOSED")),
-    ("reading", "I'd like to read my novel on the sofa", "living_room", ("DeskLamp is ON", "Book is PICKED")),
-    ("reading", "I'm going to do some reading before I sleep", ("LightSwitch", "Newspaper"),
-     ("LightSwitch is ON", "Newspaper is PICKED")),
+    ("reading", "I'd like to read my novel on the sofa", "living_room", ("DeskLamp is ON", "Sofa contains Book")),
+    ("reading", "I'm going to do some reading before I sleep", ("LightSwitch", "Newspaper"), ("LightSwitch is ON",)),
     ("hot_drink", "I'd kill for an espresso", "kitchen", ("CoffeeMachine is ON contains Mug",)),
     ("hot_drink", "Could I have a hot chocolate?", ("Mug", "Microwave", "SinkBasin", "Faucet"),
      ("Mug is FILLED", "Mug is HOT")),
-    ("hot_drink", "Fancy a cuppa?", "kitchen", ("CoffeeMachine is ON contains Mug",)),
+    ("hot_drink", "I need a latte to get going", "kitchen", ("CoffeeMachine is ON contains Mug",)),
+    ("tea", "Fancy a cuppa?", ("Kettle", "StoveBurner", "StoveKnob", "SinkBasin", "Faucet"),
+     ("Kettle is FILLED", "Kettle is HOT")),
+    ("tea", "I'd murder a cup of tea", ("Mug", "Microwave", "SinkBasin", "Faucet"), ("Mug is FILLED", "Mug is HOT")),
+    ("reheat", "My coffee has gone cold in the mug", ("Mug", "Microwave"), ("Mug is HOT",)),
+    ("reheat", "Could you heat up the potato from yesterday", ("Potato", "Microwave", "Mug"), ("Potato is HOT",)),
+    ("pasta", "Spaghetti for tea tonight", ("Pot", "SinkBasin", "Faucet", "StoveBurner", "StoveKnob"),
+     ("Pot is FILLED", "Pot is HOT")),
+    ("pasta", "I fancy some pasta", ("Pot", "SinkBasin", "Faucet", "StoveBurner", "StoveKnob"), ("Pot is FILLED",)),
     ("cold_drink", "An iced drink would hit the spot", "kitchen", ("Mug is FILLED", "Mug is COLD")),
     ("cold_drink", "I want some cold water", ("Cup", "Fridge", "SinkBasin", "Faucet"),
      ("Cup is FILLED", "Cup is COLD")),
     ("thirsty", "I'm parched", "kitchen", ("Mug is FILLED",)),
     ("thirsty", "Can I get a drink of water?", ("Cup", "SinkBasin", "Faucet"), ("Cup is FILLED",)),
-    ("breakfast", "What can I have for breakfast?", "kitchen",
-     ("BreadSliced is COOKED", "CoffeeMachine is ON contains Mug")),
+    ("breakfast", "What can I have for breakfast?", "kitchen", ("BreadSliced is COOKED",)),
+    ("breakfast", "A fried egg would be perfect",
+     ("Egg", "Knife", "Pan", "StoveBurner", "StoveKnob", "Bread", "Toaster"), ("EggCracked is COOKED",)),
     ("breakfast", "I'd love some toast", ("Bread", "Knife", "Toaster"), ("BreadSliced is COOKED",)),
     ("meal", "I'm starving, what's for supper?", "kitchen", ("Potato is COOKED", "Plate contains Potato")),
     ("meal", "Could you cook something for lunch", ("Egg", "Knife", "Pan", "StoveBurner", "StoveKnob", "Plate"),
@@ -72,14 +80,14 @@ CASES: list[tuple[str, str, SceneSpec, tuple[str, ...]]] = [
     ("sandwich", "I'd love a sandwich", "kitchen", ("Plate contains BreadSliced, LettuceSliced, TomatoSliced",)),
     ("sandwich", "A BLT would be great", ("Bread", "Lettuce", "Tomato", "Knife", "Plate"),
      ("Plate contains BreadSliced, LettuceSliced, TomatoSliced",)),
-    ("guests", "My friends are coming over tonight", "living_room", ("LightSwitch is ON",)),
-    ("guests", "Visitors will be here any minute", "bedroom", ("LightSwitch is ON", "Bed is CLEANED")),
+    ("guests", "My friends are coming over tonight", ("LightSwitch", "Sofa"), ("LightSwitch is ON",)),
+    ("guests", "Visitors will be here any minute", "bedroom", ("Bed is CLEANED",)),
     ("party", "We're having a party on Saturday", "kitchen",
      ("LightSwitch is ON", "Bottle is COLD", "Mug is CLEANED")),
     ("party", "It's Sam's birthday tomorrow", ("LightSwitch", "WineBottle", "Fridge"),
      ("LightSwitch is ON", "WineBottle is COLD")),
     ("clean_after_meal", "We're done eating, could you deal with it?", "kitchen",
-     ("Mug is CLEANED", "Fridge contains Apple, Bread, Lettuce, Potato, Tomato")),
+     ("Mug is CLEANED", "Fridge contains Apple, Lettuce, Potato, Tomato")),
     ("clean_after_meal", "Lunch is over and there are leftovers everywhere", "kitchen", ("Mug is CLEANED",)),
     ("dishes", "The sink is full of dirty dishes", "kitchen", ("Mug is CLEANED",)),
     ("dishes", "Someone has to wash up tonight", ("Plate", "Bowl", "SinkBasin", "Faucet"),
@@ -88,15 +96,17 @@ CASES: list[tuple[str, str, SceneSpec, tuple[str, ...]]] = [
     ("tidy_room", "This place needs a good tidy", "bedroom", ("Bed is CLEANED",)),
     ("messy_surface", "The desk is cluttered with junk", "bedroom", ("Drawer contains Pen, Pencil",)),
     ("messy_surface", "There's no room on the counter to cook", "kitchen",
-     ("Drawer contains Knife", "Fridge contains Apple, Bread, Lettuce, Potato, Tomato")),
+     ("Drawer contains Knife", "Fridge contains Apple, Lettuce, Potato, Tomato")),
     ("make_bed", "Nobody made the bed this morning", "bedroom", ("Bed is CLEANED",)),
     ("make_bed", "My bed is unmade", "bedroom", ("Bed is CLEANED",)),
-    ("child_safety", "The grandkids are staying with us", "kitchen", ("Drawer contains Knife", "StoveKnob is OFF")),
-    ("child_safety", "Our toddler has started climbing on everything", "kitchen",
+    ("child_safety", "The grandkids are staying with us", "kitchen", ("Drawer contains Knife",)),
+    ("child_safety", "Our toddler has started climbing on everything", ("Knife", "Drawer", "StoveKnob"),
      ("Drawer contains Knife", "StoveKnob is OFF")),
+    ("child_safety", "The toddler could grab that spray bottle", ("SprayBottle", "Cabinet", "Toilet"),
+     ("Cabinet is CLOSED contains SprayBottle",)),
     ("privacy", "I'm getting changed, I don't want anyone looking in", "bedroom", ("Blinds is CLOSED",)),
     ("privacy", "I'd like a little privacy please", ("Blinds",), ("Blinds is CLOSED",)),
-    ("leaving_house", "I'm off to work now", "kitchen", ("LightSwitch is OFF", "StoveKnob is OFF")),
+    ("leaving_house", "I'm off to work now", ("LightSwitch", "StoveKnob"), ("LightSwitch is OFF", "StoveKnob is OFF")),
     ("leaving_house", "We're heading out for dinner", "living_room",
      ("LightSwitch is OFF", "FloorLamp is OFF")),
     ("holiday", "We leave on vacation tomorrow", "living_room",
@@ -105,7 +115,8 @@ CASES: list[tuple[str, str, SceneSpec, tuple[str, ...]]] = [
      ("LightSwitch is OFF", "StoveKnob is OFF", "Fridge is CLOSED")),
     ("save_energy", "Our power bill is huge this month", "living_room", ("LightSwitch is OFF", "FloorLamp is OFF")),
     ("save_energy", "Let's try to use less electricity", "kitchen", ("LightSwitch is OFF",)),
-    ("bath", "I'm going to have a long bath", "bathroom", ("Faucet is ON", "LightSwitch is ON")),
+    ("bath", "I'm going to have a long bath", ("Faucet", "Bathtub", "LightSwitch"),
+     ("Faucet is ON", "LightSwitch is ON")),
     ("bath", "Bath time for the twins", "bathroom", ("Faucet is ON",)),
     ("shower", "I'll hop in the shower", ("ShowerHead", "ShowerDoor", "LightSwitch"),
      ("ShowerHead is ON", "ShowerDoor is CLOSED", "LightSwitch is ON")),
@@ -120,11 +131,12 @@ CASES: list[tuple[str, str, SceneSpec, tuple[str, ...]]] = [
      ("ToiletPaperHanger contains ToiletPaper",)),
     ("watch_tv", "Is the football on telly tonight?", "living_room", ("Television is ON",)),
     ("watch_tv", "I want to catch the news on TV", "living_room", ("Television is ON",)),
-    ("work_desk", "I've got a deadline tomorrow", "bedroom", ("DeskLamp is ON", "Laptop is ON", "Laptop is OPENED")),
-    ("work_desk", "I have homework to finish", ("Desktop", "LightSwitch"), ("LightSwitch is ON", "Desktop is ON")),
+    ("work_desk", "I've got a deadline tomorrow", "bedroom", ("Laptop is ON",)),
+    ("work_desk", "I have homework to finish", ("Desktop", "LightSwitch"), ("Desktop is ON",)),
+    ("work_desk", "I'll be working from the sofa", "living_room", ("Laptop is ON", "Sofa contains Laptop")),
     ("headache", "My head is pounding", "living_room", ("LightSwitch is OFF", "FloorLamp is OFF")),
     ("headache", "I've got a migraine", ("LightSwitch", "Blinds", "Cup", "SinkBasin", "Faucet"),
-     ("LightSwitch is OFF", "Blinds is CLOSED", "Cup is FILLED")),
+     ("LightSwitch is OFF", "Blinds is CLOSED")),
     ("feeling_cold", "It's chilly in here", "kitchen", ("CoffeeMachine is ON contains Mug",)),
     ("feeling_cold", "I'm shivering", ("Mug", "Microwave", "SinkBasin", "Faucet"), ("Mug is FILLED", "Mug is HOT")),
     ("feeling_hot", "It's boiling in here", "kitchen", ("Mug is FILLED", "Mug is COLD")),
@@ -150,22 +162,51 @@ CASES: list[tuple[str, str, SceneSpec, tuple[str, ...]]] = [
     ("romantic_dinner", "I'm planning a candlelit meal for my wife",
      ("Candle", "LightSwitch", "WineBottle", "Fridge", "Plate", "Plate", "DiningTable"),
      ("Candle is ON", "LightSwitch is OFF", "WineBottle is COLD", "DiningTable contains Plate, Plate")),
-    ("set_table", "Dinner is ready in five minutes", ("Plate", "Fork", "Cup", "DiningTable"),
-     ("DiningTable contains Plate, Fork, Cup",)),
-    ("set_table", "Could you lay the table", "kitchen", ("CounterTop contains Plate, Fork",)),
-    ("groceries", "I've just come back from the shops", "kitchen",
-     ("Fridge contains Apple, Bread, Lettuce, Potato, Tomato",)),
+    ("set_table", "Dinner is ready in five minutes", ("Plate", "Fork", "Cup", "DiningTable", "CounterTop"),
+     ("DiningTable contains Plate",)),
+    ("set_table", "Could you lay the table", "kitchen", ("CounterTop contains Plate",)),
+    ("groceries", "I've just come back from the shops", "kitchen", ("Fridge contains Apple, Lettuce, Potato, Tomato",)),
     ("groceries", "The groceries are still on the counter", "kitchen",
-     ("Fridge contains Apple, Bread, Lettuce, Potato, Tomato",)),
-    ("need_light", "It's pitch black in here", "kitchen", ("LightSwitch is ON",)),
+     ("Fridge contains Apple, Lettuce, Potato, Tomato",)),  # bread lives on the counter (data/homes.yaml)
+    ("need_light", "It's pitch black in here", ("LightSwitch", "FloorLamp"), ("LightSwitch is ON",)),
+    ("need_light", "It's a bit dim in here for sewing", "living_room", ("DeskLamp is ON",)),  # the room light is on
     ("need_light", "I can't see a thing", ("LightSwitch",), ("LightSwitch is ON",)),
     ("too_bright", "The sun is blinding me", "living_room", ("FloorLamp is OFF",)),
     ("too_bright", "It's too bright to see my screen", ("Blinds",), ("Blinds is CLOSED",)),
     ("quiet", "Keep it down, I'm on the phone", ("Television", "Laptop"), ("Television is OFF", "Laptop is OFF")),
     ("quiet", "The noise is driving me mad", ("Television",), ("Television is OFF",)),
     ("valuables", "There have been break-ins on our street", ("Safe", "Watch", "CreditCard"),
-     ("Safe contains Watch", "Safe is CLOSED")),  # AI2-THOR's Safe takes no CreditCard
-    ("valuables", "Where can I keep my jewellery safe", ("Safe", "Watch"), ("Safe contains Watch",)),
+     ("Safe is CLOSED contains Watch",)),  # AI2-THOR's Safe takes no CreditCard
+    ("valuables", "Where can I keep my jewellery safe", ("Safe", "Watch"), ("Safe is CLOSED contains Watch",)),
+    ("valuables", "The builders are in and my phone is lying about", ("Safe", "Watch", "CellPhone"),
+     ("Safe is CLOSED contains CellPhone",)),
+    ("food_going_off", "The lettuce will go off if nobody puts it away", "kitchen", ("Fridge contains Lettuce",)),
+    ("food_going_off", "That bread has been left out all day", ("Bread", "Fridge", "CounterTop"),
+     ("Fridge contains Bread",)),
+    ("runny_nose", "Sneezing all morning, ugh", ("TissueBox", "Sofa"), ("TissueBox is PICKED",)),
+    ("runny_nose", "I think I've caught a cold", ("TissueBox", "Sofa"), ("TissueBox is PICKED",)),
+    ("dry_off", "I'm dripping wet from the rain", ("Towel", "TowelHolder"), ("Towel is PICKED",)),
+    ("dry_off", "Just getting out of the shower now", "bathroom", ("Towel is PICKED",)),
+    ("daylight", "Let the sun in, it's a gorgeous day", ("Blinds",), ("Blinds is OPENED",)),
+    ("daylight", "I'd like some natural light in here", ("Blinds", "LightSwitch"), ("Blinds is OPENED",)),
+    ("candlelight", "Let's eat by candlelight", ("Candle", "LightSwitch"), ("Candle is ON", "LightSwitch is OFF")),
+    ("candlelight", "Could you light a candle for me", ("Candle", "CounterTop"), ("Candle is ON",)),
+    ("nice_smell", "It's a bit musty in here", ("Candle", "Shelf"), ("Candle is ON",)),
+    ("nice_smell", "I want the bathroom to smell nice", ("Candle", "CounterTop"), ("Candle is ON",)),
+    ("power_cut", "We've had a power cut", ("Candle", "LightSwitch"), ("Candle is ON",)),
+    ("power_cut", "The lights keep flickering tonight", ("Candle",), ("Candle is ON",)),
+    ("find_thing", "Where are my keys?", ("KeyChain", "CellPhone", "Sofa"), ("KeyChain is PICKED",)),
+    ("find_thing", "I've lost my phone somewhere", ("KeyChain", "CellPhone", "Sofa"), ("CellPhone is PICKED",)),
+    ("workout", "Time to exercise", ("Dumbbell", "BasketBall"), ("Dumbbell is PICKED",)),
+    ("workout", "Workout time, where's the basketball", ("Dumbbell", "BasketBall"), ("BasketBall is PICKED",)),
+    ("spill", "Oops, I spilled my drink", ("PaperTowelRoll", "DishSponge"), ("PaperTowelRoll is PICKED",)),
+    ("spill", "There's milk all over the floor", ("Cloth", "Sofa"), ("Cloth is PICKED",)),
+    ("writing", "I have to write down this phone number", ("Pencil", "Pen"), ("Pen is PICKED",)),
+    ("writing", "Let me make a note of that", ("Pencil",), ("Pencil is PICKED",)),
+    ("sore_back", "My back hurts, a cushion on the sofa please", ("Pillow", "Sofa", "Bed"),
+     ("Sofa contains Pillow",)),
+    ("sore_back", "I've got a bad back and I'm sitting in the armchair", ("Pillow", "ArmChair"),
+     ("ArmChair contains Pillow",)),
 ]
 
 NEGATIVES = [
@@ -232,7 +273,7 @@ MEANING = [
     ("feeling_hot", "I'm melting"), ("trash", "the kitchen bin stinks"), ("morning", "the alarm just went off"),
     ("relax", "I just want to put my feet up"), ("quiet", "it's really loud in here"),
     ("need_light", "I keep bumping into things in the dark"), ("watch_tv", "what's on the box tonight"),
-    ("work_desk", "I have a report to write"), ("sick_in_bed", "I've been sneezing all day"),
+    ("work_desk", "I have a report to write"), ("runny_nose", "my nose keeps running all day"),
     ("privacy", "I don't want the people across the road watching"), ("bath", "I'd love a long soak"),
     ("laundry", "I've run out of clean socks"), ("romantic_dinner", "I want tonight to be special for my partner"),
 ]
@@ -283,7 +324,7 @@ def test_two_needs_in_one_sentence() -> None:
     readings = read_needs("I'm off to bed, and the kids are still up", load_scene("kitchen"))
     assert [r.need for r in readings] == ["child_safety", "sleep"]
     safety, sleep = readings
-    assert {str(g) for g in safety.goals} == {"Drawer contains Knife", "StoveKnob is OFF"}
+    assert {str(g) for g in safety.goals} == {"Drawer contains Knife"}  # the stove is off already
     assert [str(g) for g in sleep.goals] == ["LightSwitch is OFF"]
     assert "off to bed" in sleep.cues
 
@@ -500,8 +541,8 @@ def test_the_shipped_file_is_valid_and_covers_the_brief() -> None:
 FLOOR_PLAN_CASES = [
     ("FloorPlan301", "I'm going to bed", "sleep", {"LightSwitch is OFF"}),
     ("FloorPlan201", "Let's have a movie night", "film_night", {"LightSwitch is OFF", "Television is ON"}),
-    ("FloorPlan1", "Breakfast time!", "breakfast", {"BreadSliced is COOKED", "CoffeeMachine is ON contains Mug"}),
-    ("FloorPlan1", "The grandchildren are coming round", "child_safety", {"StoveKnob is OFF"}),
+    ("FloorPlan1", "Breakfast time!", "breakfast", {"BreadSliced is COOKED"}),
+    ("FloorPlan1", "The grandchildren are coming round", "child_safety", {"Drawer contains ButterKnife"}),
     ("FloorPlan401", "I'd like to take a shower", "shower", {"ShowerHead is ON"}),
 ]
 
@@ -549,3 +590,69 @@ _JUNK = st.recursive(_SCALARS, lambda inner: st.one_of(
 def test_junk_knowledge_gives_our_error_never_a_crash(junk: object) -> None:
     with contextlib.suppress(HouseholdKnowledgeError):  # loading or our error; anything else fails the test
         load_knowledge(yaml.safe_dump(junk), source="junk.yaml")
+
+
+# ---- what the text names, the receptacle's state, context entries, and where things belong
+
+
+def test_named_narrows_a_role_to_what_the_text_names() -> None:
+    kitchen = load_scene("kitchen")
+    # food that would spoil: the tomato named, not every piece of food out
+    reading = _reading("food_going_off", read_needs("The tomato is going soft sitting out", kitchen))
+    assert reading is not None and [str(g) for g in reading.goals] == ["Fridge contains Tomato"]
+    # "only": the thing to find must be named, else there is nothing to hand over
+    unnamed = _reading("find_thing", read_needs("Where is my thingy?", ["KeyChain"]))
+    assert unnamed is None or unnamed.goals == ()
+
+
+def test_into_named_only_moves_things_to_a_place_the_text_names() -> None:
+    room = ["Book", "Bed", "Sofa", "DeskLamp"]
+    in_bed = _reading("reading", read_needs("I'll read in bed tonight", room))
+    assert in_bed is not None and "Bed contains Book" in {str(g) for g in in_bed.goals}
+    nowhere = _reading("reading", read_needs("I'd like to read for a while", room))
+    assert nowhere is not None and not any(g.contains for g in nowhere.goals)
+
+
+def test_unless_named_skips_a_template() -> None:
+    # the glare is from the lamp: the lamp goes off, the blinds stay as they are
+    glare = _reading("too_bright", read_needs("The glare off the desk lamp is too bright", ["DeskLamp", "Blinds"]))
+    assert glare is not None and [str(g) for g in glare.goals] == ["DeskLamp is OFF"]
+
+
+def test_a_state_with_into_is_the_receptacles() -> None:
+    reading = _reading("valuables", read_needs("I'm worried about burglars", ["Safe", "Watch"]))
+    assert reading is not None and reading.goals == (GoalEntry("Safe", ("Watch",), GoalState.CLOSED),)
+
+
+def test_a_context_entry_yields_to_a_need_with_goals() -> None:
+    readings = read_needs("Guests are coming and I've got a headache", ["LightSwitch", "Blinds"])
+    assert [r.need for r in readings] == ["headache"]
+    assert [r.need for r in read_needs("Guests are coming", ["LightSwitch"])] == ["guests"]
+
+
+def test_home_is_read_from_homes_yaml() -> None:
+    from importlib import resources
+
+    shipped = resources.files("scaleplan.reasoner").joinpath("data", "household_needs.yaml").read_text("utf-8")
+    assert "homes" not in yaml.safe_load(shipped)  # one place for where things belong: data/homes.yaml
+    # bread lives on the counter, so shopping left there stays; the apple goes to the fridge
+    reading = _reading("groceries", read_needs("I'm back from the supermarket", load_scene("kitchen")))
+    assert reading is not None and "Bread" not in str(reading.goals) and "Apple" in str(reading.goals)
+
+
+def test_knowledge_error_is_an_input_error() -> None:
+    from scaleplan.errors import InputError
+
+    assert issubclass(HouseholdKnowledgeError, InputError) and HouseholdKnowledgeError.exit_code == 2
+
+
+@pytest.mark.parametrize(("broken", "message"), [
+    (MINIMAL.replace("why: dark}", "why: dark, named: maybe}"), "named must be prefer or only"),
+    (MINIMAL.replace("why: dark}", "why: dark, into_named: only}"), "into_named needs into: ROLE"),
+    (MINIMAL.replace("why: dark}", "why: dark, unless_named: [lights]}"), "unless_named: unknown role 'lights'"),
+    (MINIMAL.replace("    description: darkness", "    description: darkness\n    context: maybe"),
+     "context must be true or false"),
+])
+def test_validation_of_the_narrowing_keys(broken: str, message: str) -> None:
+    with pytest.raises(HouseholdKnowledgeError, match=message):
+        load_knowledge(broken, source="broken.yaml")

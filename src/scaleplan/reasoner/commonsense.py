@@ -27,8 +27,10 @@ from typing import Any
 
 import yaml
 
-from scaleplan.errors import ScaleplanError
+from scaleplan.errors import InputError
 from scaleplan.reasoner import embeddings
+from scaleplan.reasoner.areas import _homes as usual_homes
+from scaleplan.reasoner.nouns import NounIndex
 from scaleplan.task import GoalEntry, GoalState
 from scaleplan.world import knowledge
 from scaleplan.world.scene import Scene, SceneObject
@@ -50,7 +52,7 @@ _SLICERS = ("Knife", "ButterKnife")
 _NEGATIONS = frozenset({"not", "no", "never", "dont", "without"})
 
 
-class HouseholdKnowledgeError(ScaleplanError):
+class HouseholdKnowledgeError(InputError):
     """The household knowledge file is malformed (the message names the entry and what to fix)."""
 
 
@@ -81,6 +83,9 @@ class GoalTemplate:
     count: int | None = None  # None: each selected instance
     if_present: tuple[str, ...] = ()
     unless_present: tuple[str, ...] = ()
+    named: str | None = None       # prefer / only: narrow the role to the types the text names
+    into_named: str | None = None  # prefer / only: narrow the receptacles of ``into`` to those the text names
+    unless_named: tuple[str, ...] = ()  # roles: the template does not apply when the text names one of their types
 
 
 @dataclass(frozen=True)
@@ -101,6 +106,7 @@ class Need:
     weak: tuple[Cue, ...]
     examples: tuple[str, ...]
     goals: tuple[GoalTemplate, ...]
+    context: bool = False  # a setting for other needs ("guests are coming"): read only when no other need has goals
 
 
 @dataclass(frozen=True, eq=False)  # identity hash: the embedding cache is per loaded knowledge
@@ -109,7 +115,6 @@ class HouseholdKnowledge:
 
     roles: Mapping[str, tuple[str, ...]]
     places: Mapping[str, Place]
-    homes: tuple[tuple[str, str], ...]  # (role of things, role of receptacles), in order
     surface_words: Mapping[tuple[str, ...], tuple[str, ...]]
     masks: tuple[tuple[str, ...], ...]
     command_verbs: frozenset[str]
@@ -161,7 +166,8 @@ def _role(raw: Any, name: str, source: str) -> tuple[str, ...]:
 def _template(raw: Any, need: str, index: int, roles: Mapping[str, tuple[str, ...]],
               places: Mapping[str, Place], source: str) -> GoalTemplate:
     where = f"need {need!r}, goal {index + 1}"
-    allowed = {"role", "why", "state", "holds", "into", "pick", "when", "count", "if_present", "unless_present"}
+    allowed = {"role", "why", "state", "holds", "into", "pick", "when", "count", "if_present", "unless_present",
+               "named", "into_named", "unless_named"}
     if not isinstance(raw, dict) or not set(raw) <= allowed:
         extra = sorted(set(raw) - allowed) if isinstance(raw, dict) else []
         raise _fail(source, where, f"expected a mapping of {', '.join(sorted(allowed))}"
@@ -187,8 +193,8 @@ def _template(raw: Any, need: str, index: int, roles: Mapping[str, tuple[str, ..
     holds = role("holds", raw["holds"]) if raw.get("holds") is not None else None
     if state is None and into is None and holds is None:
         raise _fail(source, where, "a goal needs a state, holds or into")
-    if into is not None and (state is not None or holds is not None):
-        raise _fail(source, where, "into cannot be combined with state or holds (write two goals)")
+    if into is not None and holds is not None:
+        raise _fail(source, where, "into cannot be combined with holds (write two goals)")
     pick = raw.get("pick", "all")
     if pick not in ("all", "first"):
         raise _fail(source, where, f"pick must be all or first, not {pick!r}")
@@ -202,6 +208,11 @@ def _template(raw: Any, need: str, index: int, roles: Mapping[str, tuple[str, ..
         count = None
     if count is not None and (isinstance(count, bool) or not isinstance(count, int) or count < 1 or into is None):
         raise _fail(source, where, "count must be each or a positive number, and only with into")
+    for key in ("named", "into_named"):
+        if raw.get(key) not in (None, "prefer", "only"):
+            raise _fail(source, where, f"{key} must be prefer or only, not {raw.get(key)!r}")
+    if raw.get("into_named") is not None and (into is None or into == "home"):
+        raise _fail(source, where, "into_named needs into: ROLE")
     why = raw.get("why")
     if not isinstance(why, str) or not why.strip():
         raise _fail(source, where, "why: say why the goal belongs to the need")
@@ -210,6 +221,8 @@ def _template(raw: Any, need: str, index: int, roles: Mapping[str, tuple[str, ..
         when=when, count=count,
         if_present=tuple(role("if_present", r) for r in _words(raw.get("if_present"), source, where)),
         unless_present=tuple(role("unless_present", r) for r in _words(raw.get("unless_present"), source, where)),
+        named=raw.get("named"), into_named=raw.get("into_named"),
+        unless_named=tuple(role("unless_named", r) for r in _words(raw.get("unless_named"), source, where)),
     )
 
 
@@ -270,7 +283,7 @@ def load_knowledge(text: str | None = None, *, source: str = "household_needs.ya
         data = yaml.load(text, Loader=_UniqueKeyLoader)  # a SafeLoader: no arbitrary objects
     except yaml.YAMLError as error:
         raise _fail(source, "file", f"not valid YAML ({error})") from None
-    sections = ("roles", "places", "homes", "surface_words", "masks", "command_verbs", "command_fillers", "needs")
+    sections = ("roles", "places", "surface_words", "masks", "command_verbs", "command_fillers", "needs")
     if not isinstance(data, dict) or not set(data) <= set(sections):
         raise _fail(source, "file", f"expected a mapping of {', '.join(sections)}")
     roles = {name: _role(value, name, source) for name, value in _mapping(data.get("roles"), source, "roles").items()}
@@ -289,16 +302,6 @@ def load_knowledge(text: str | None = None, *, source: str = "household_needs.ya
             raise _fail(source, where, "a place cannot be named like a state test")
         places[name] = Place(name, role_name, inside, bool(value.get("narrow_by_text", False)))
 
-    homes: list[tuple[str, str]] = []
-    raw_homes = data.get("homes") or []
-    if not isinstance(raw_homes, list):
-        raise _fail(source, "homes", "expected a list of {role: ROLE, into: ROLE}")
-    for index, rule in enumerate(raw_homes):
-        where = f"home {index + 1}"
-        if not isinstance(rule, dict) or set(rule) != {"role", "into"}:
-            raise _fail(source, where, "expected {role: ROLE, into: ROLE}")
-        homes.append((_known_role(rule["role"], roles, source, where), _known_role(rule["into"], roles, source, where)))
-
     surface_words: dict[tuple[str, ...], tuple[str, ...]] = {}
     for phrase, types in _mapping(data.get("surface_words"), source, "surface_words").items():
         where = f"surface word {phrase!r}"
@@ -316,8 +319,10 @@ def load_knowledge(text: str | None = None, *, source: str = "household_needs.ya
     needs = []
     for need_id, entry in _mapping(data.get("needs"), source, "needs").items():
         where = f"need {need_id!r}"
-        if not isinstance(entry, dict) or not set(entry) <= {"description", "cues", "examples", "goals"}:
-            raise _fail(source, where, "expected description, cues, examples and goals")
+        if not isinstance(entry, dict) or not set(entry) <= {"description", "cues", "examples", "goals", "context"}:
+            raise _fail(source, where, "expected description, cues, examples and goals (and context)")
+        if not isinstance(entry.get("context", False), bool):
+            raise _fail(source, where, "context must be true or false")
         if not isinstance(entry.get("description"), str):
             raise _fail(source, where, "description: one line saying what the need is")
         strong, weak = _cues(entry.get("cues"), source, where)
@@ -328,8 +333,9 @@ def load_knowledge(text: str | None = None, *, source: str = "household_needs.ya
         if not isinstance(goals, list) or not goals:
             raise _fail(source, where, "goals: expected a non-empty list")
         templates = tuple(_template(g, need_id, i, roles, places, source) for i, g in enumerate(goals))
-        needs.append(Need(need_id, entry["description"], strong, weak, examples, templates))
-    return HouseholdKnowledge(MappingProxyType(roles), MappingProxyType(places), tuple(homes),
+        needs.append(Need(need_id, entry["description"], strong, weak, examples, templates,
+                          bool(entry.get("context", False))))
+    return HouseholdKnowledge(MappingProxyType(roles), MappingProxyType(places),
                               MappingProxyType(surface_words), masks, verbs, fillers, tuple(needs))
 
 
@@ -714,16 +720,24 @@ def _why(template: GoalTemplate, goal: GoalEntry, ids: Iterable[str]) -> str:
     return f"{goal}: {template.why}" + (f" (chosen: {chosen})" if chosen else "")
 
 
-def _receptacles_for(held: str, role: str, world: _World, base: HouseholdKnowledge) -> tuple[str, ...]:
-    """The receptacle types of the role present that take ``held``, in order (``home``: its first home rule's)."""
-    if role == "home":
-        rule = next((places for things, places in base.homes if held in base.roles[things]), None)
-        return _receptacles_for(held, rule, world, base) if rule is not None else ()
-    return tuple(t for t in base.roles[role] if world.has(t) and knowledge.can_place(held, t, force=False))
+def _receptacles_for(held: str, template: GoalTemplate, world: _World, base: HouseholdKnowledge,
+                     said: _Said) -> tuple[str, ...]:
+    """The receptacle types of ``into`` present that take ``held``, in order.
 
-
-def _receptacle_for(held: str, role: str, world: _World, base: HouseholdKnowledge) -> str | None:
-    return next(iter(_receptacles_for(held, role, world, base)), None)
+    ``home``: the one place it usually lives (``data/homes.yaml``, read by ``scaleplan.reasoner.areas``): its
+    first usual home present that takes it, else the first of the general fallback list.
+    """
+    if template.into == "home":
+        homes, fallback = usual_homes()
+        usual = homes.get(held) or homes.get(knowledge.base_type(held), ())
+        return next(((t,) for t in (*usual, *fallback)
+                     if world.has(t) and knowledge.can_place(held, t, force=False)), ())
+    assert template.into is not None
+    types = base.roles[template.into]
+    if template.into_named is not None:
+        narrowed = tuple(t for t in types if t in said.types)
+        types = narrowed if narrowed or template.into_named == "only" else types
+    return tuple(t for t in types if world.has(t) and knowledge.can_place(held, t, force=False))
 
 
 def _contents_for(template: GoalTemplate, type_name: str, world: _World, base: HouseholdKnowledge) -> str | None:
@@ -733,11 +747,13 @@ def _contents_for(template: GoalTemplate, type_name: str, world: _World, base: H
                  if world.can_make(h) and knowledge.can_place(h, type_name, force=False)), None)
 
 
-def _obstacle(template: GoalTemplate, type_name: str, world: _World, base: HouseholdKnowledge) -> str | None:
+def _obstacle(template: GoalTemplate, type_name: str, world: _World, base: HouseholdKnowledge,
+              said: _Said) -> str | None:
     """Why the template's goal cannot be reached for this type in this world, or None."""
-    if template.into is not None:
-        if _receptacle_for(type_name, template.into, world, base) is None:
-            return f"no receptacle of {template.into} here takes {type_name}"
+    if template.into is not None:  # a state goes to the receptacle, and does not stop the placement
+        if not _receptacles_for(type_name, template, world, base, said):
+            named = " named" if template.into_named == "only" else ""
+            return f"no{named} receptacle of {template.into} here takes {type_name}"
         return None
     problem = _state_reachable(type_name, template.state, world) if template.state else None
     if problem is None and template.holds is not None and _contents_for(template, type_name, world, base) is None:
@@ -751,18 +767,25 @@ def _applies(template: GoalTemplate, world: _World, base: HouseholdKnowledge) ->
     return all(present) and all(absent)
 
 
-def _ground_template(template: GoalTemplate, world: _World, base: HouseholdKnowledge, named: frozenset[str],
+def _ground_template(template: GoalTemplate, world: _World, base: HouseholdKnowledge, said: _Said,
                      prefer: str | None = None) -> tuple[list[GoalEntry], list[str]]:
     role = base.roles[template.role]
+    if any(t in said.types for r in template.unless_named for t in base.roles[r]):
+        return [], [f"skipped ({template.why}): the text names a {' or '.join(template.unless_named)}"]
     if not _applies(template, world, base):
         missing = [r for r in template.if_present if not any(world.has(t) for t in base.roles[r])]
         return [], [f"skipped ({template.why}): no {' or '.join(missing)} here"] if missing else []
     candidates = [t for t in role if (world.can_make(t) if template.into or template.state else world.has(t))]
+    if template.named is not None:  # "the egg is going off": that egg, not all the food
+        mentioned = [t for t in candidates if t in said.types]
+        if not mentioned and template.named == "only":
+            return [], [f"skipped ({template.why}): the text names no {template.role}"]
+        candidates = mentioned or candidates
     if prefer is not None and prefer in candidates:
         candidates = [prefer]
     if not candidates:
         return [], [f"skipped ({template.why}): no {template.role} here"]
-    selected, reason = _select(template, candidates, world, base, named)
+    selected, reason = _select(template, candidates, world, base, said.surfaces)
     if not selected:
         return [], [f"skipped ({template.why}): {reason}"]
     goals: list[GoalEntry] = []
@@ -773,10 +796,10 @@ def _ground_template(template: GoalTemplate, world: _World, base: HouseholdKnowl
         if type_name not in selected:
             continue
         ids = selected[type_name]
-        problem = _obstacle(template, type_name, world, base)
+        problem = _obstacle(template, type_name, world, base, said)
         goal = None
         if problem is None and template.into is not None:
-            places = _receptacles_for(type_name, template.into, world, base)
+            places = _receptacles_for(type_name, template, world, base, said)
             target = places[0] if places else None
             scene = world.scene
             if ids and scene is not None:  # what already is in one of those places stays there
@@ -804,33 +827,52 @@ def _ground_template(template: GoalTemplate, world: _World, base: HouseholdKnowl
         if template.pick == "first":
             break
     for target, things in placed.items():
-        goal = GoalEntry(target, tuple(things))
+        # with into, a state is the receptacle's ("shut away in the safe"), where that receptacle can take it
+        state = template.state if template.state and _state_reachable(target, template.state, world) is None else None
+        goal = GoalEntry(target, tuple(things), state)
         goals.append(goal)
         notes.append(_why(template, goal, placed_ids[target]))
     return goals, notes
 
 
-def _named_surfaces(text: str, base: HouseholdKnowledge) -> frozenset[str]:
+@dataclass(frozen=True)
+class _Said:
+    """What the text names: surfaces (``surface_words``) and object types (a piece counts when its whole does)."""
+
+    surfaces: frozenset[str] = frozenset()
+    types: frozenset[str] = frozenset()
+
+
+@cache
+def _noun_index() -> NounIndex:
+    return NounIndex(t.name for t in knowledge.object_types() if not t.derived)
+
+
+def _said(text: str, base: HouseholdKnowledge) -> _Said:
     tokens = lemmas(text)
-    named: set[str] = set()
+    surfaces: set[str] = set()
     for phrase in sorted(base.surface_words, key=len, reverse=True):
         if _find(tokens, phrase) >= 0:
-            named.update(base.surface_words[phrase])
+            surfaces.update(base.surface_words[phrase])
             tokens = _masked(tokens, [phrase])
-    return frozenset(named)
+    words = _WORD.findall(text.lower().replace("’", "'"))
+    wholes = {t for m in _noun_index().mentions(words) for t in m.types}
+    pieces = {t.name for t in knowledge.object_types() if t.derived and t.base_type in wholes}
+    return _Said(frozenset(surfaces), frozenset(wholes | pieces))
 
 
 def ground(need: Need, scene: Sequence[str] | Scene, text: str = "",
            base: HouseholdKnowledge | None = None) -> tuple[tuple[GoalEntry, ...], tuple[str, ...]]:
     """An entry's goals in a scene, with notes; goals the scene cannot reach are left out (and noted).
 
-    ``text`` narrows surface places to the ones it names ("the desk is a mess" -> Desk).
+    ``text`` narrows surface places to the ones it names ("the desk is a mess" -> Desk), and roles and
+    receptacles of templates with ``named`` / ``into_named`` to the types it names.
     """
     base = base or default_knowledge()
-    return _ground(need, _world(scene), _named_surfaces(text, base), base)
+    return _ground(need, _world(scene), _said(text, base), base)
 
 
-def _ground(need: Need, world: _World, named: frozenset[str],
+def _ground(need: Need, world: _World, said: _Said,
             base: HouseholdKnowledge) -> tuple[tuple[GoalEntry, ...], tuple[str, ...]]:
     # Goals that each pick the first of one role pick the same one: the Cup that is filled is the Cup chilled.
     shared: dict[str, str] = {}
@@ -839,14 +881,14 @@ def _ground(need: Need, world: _World, named: frozenset[str],
         group = [t for t in firsts if t.role == role]
         if len(group) > 1:
             choice = next((c for c in base.roles[role] if world.can_make(c)
-                           and all(_obstacle(t, c, world, base) is None for t in group)), None)
+                           and all(_obstacle(t, c, world, base, said) is None for t in group)), None)
             if choice is not None:
                 shared[role] = choice
     goals: list[GoalEntry] = []
     notes: list[str] = []
     for template in need.goals:
         prefer = shared.get(template.role) if template.pick == "first" else None
-        more, why = _ground_template(template, world, base, named, prefer)
+        more, why = _ground_template(template, world, base, said, prefer)
         goals += [g for g in more if g not in goals]
         notes += why
     return tuple(goals), tuple(notes)
@@ -866,9 +908,15 @@ def read_needs(text: str, scene: Sequence[str] | Scene, *, limit: int = 3,
         return ()
     base = knowledge_base or default_knowledge()
     world = _world(scene)
-    named = _named_surfaces(text[:2000], base)
+    said = _said(text[:2000], base)
     readings = []
+    contexts = set()
     for need, score, cues in match_needs(text[:2000], base)[:limit]:
-        goals, notes = _ground(need, world, named, base)
+        goals, notes = _ground(need, world, said, base)
         readings.append(NeedReading(need.need, round(score, 4), cues, goals, notes))
+        if need.context:
+            contexts.add(need.need)
+    # "The in-laws are coming and the mirror is filthy": the visit frames the request, it adds no chores of its own
+    if any(r.goals and r.need not in contexts for r in readings):
+        readings = [r for r in readings if r.need not in contexts]
     return tuple(readings)

@@ -50,6 +50,10 @@ class SkillRecord:
     error: str = ""
     primitives: tuple[str, ...] = ()
     object_ids: tuple[str, ...] = ()
+    robot_position: tuple[float, float, float] | None = None
+    """Where the robot stands after the step (the simulator's agent position), if the simulator says."""
+    state_after: tuple[tuple[str, tuple[tuple[str, object], ...]], ...] = ()
+    """The state fields (:data:`STATE_FIELDS`) of the objects the step used, after its time index."""
 
     def __post_init__(self) -> None:
         if self.success and self.error:
@@ -65,6 +69,8 @@ class ExecutionResult:
     records: tuple[SkillRecord, ...]
     final_objects: tuple[Mapping[str, object], ...]
     cleaned: frozenset[str]
+    start_positions: tuple[tuple[float, float, float] | None, ...] = ()
+    """Each robot's position when the episode started, in team order."""
 
     @property
     def attempted(self) -> int:
@@ -101,6 +107,15 @@ def execution_order(schedule: Schedule, team: Team) -> tuple[Step, ...]:
 
 
 JOINT_SKILLS = frozenset({"PickupObject", "PutObject"})
+
+STATE_FIELDS = ("isOpen", "isToggled", "isPickedUp", "parentReceptacles", "isSliced", "isCooked", "isDirty",
+                "isBroken", "isFilledWithLiquid", "temperature")
+"""The object metadata a trace keeps per step: what skills change."""
+
+
+def _state_of(meta: Mapping[str, object]) -> tuple[tuple[str, object], ...]:
+    return tuple((k, tuple(v) if isinstance(v, list) else v) for k in STATE_FIELDS if k in meta
+                 for v in (meta[k],))
 
 
 def _refusal(step: Step, robots: Mapping[str, tuple[int, Robot]]) -> str:
@@ -191,7 +206,16 @@ def _run_time_index(
         for partner in partners:
             error = "" if lead_record.success else f"joint {step.skill} led by {lead.name}: {lead_record.error}"
             done[partner] = SkillRecord(partner, lead_record.success, error, (), lead_record.object_ids)
-    return [done[s] for s in steps]
+    used = {oid for record in done.values() for oid in record.object_ids}
+    after = {str(o["objectId"]): _state_of(o) for o in runner.objects() if o["objectId"] in used} if used else {}
+
+    def finished(step: Step) -> SkillRecord:
+        record = done[step]
+        position = runner.robot_position(robots[step.robot][0]) if step.robot in robots else None
+        return replace(record, robot_position=position,
+                       state_after=tuple((oid, after[oid]) for oid in record.object_ids if oid in after))
+
+    return [finished(s) for s in steps]
 
 
 def _snapshot(meta: Mapping[str, object]) -> Mapping[str, object]:
@@ -222,10 +246,11 @@ def execute(
         )
     robots = {robot.name: (index, robot) for index, robot in enumerate(team)}
     runner = SkillRunner(sim, force_action=force_action)
+    starts = tuple(runner.robot_position(index) for index in range(len(team)))
     ordered = execution_order(schedule, team)
     records: list[SkillRecord] = []
     for time in sorted({s.time for s in ordered}):
         records += _run_time_index(runner, tuple(s for s in ordered if s.time == time), robots)
     objects = sim.last_event.metadata.get("objects", [])
     final = tuple(_snapshot(o) for o in objects if isinstance(o, Mapping))
-    return ExecutionResult(tuple(records), final, frozenset(sim.cleaned_objects()))
+    return ExecutionResult(tuple(records), final, frozenset(sim.cleaned_objects()), starts)

@@ -10,18 +10,20 @@
 # places:      location tests over a scene object's direct receptacle: `in` (its parent's type is in the role)
 #              or `not_in`. `narrow_by_text: true` narrows `in` to the receptacle types the text names
 #              ("the desk is a mess" -> Desk), via `surface_words`.
-# homes:       where things belong, for `into: home`: the first rule whose role has the type, then the first
-#              receptacle type of `into` that is present and accepts it (receptacle_compat, no forceAction).
+# where things belong (`into: home`) is not here: data/homes.yaml holds it for the whole reasoner.
 # surface_words: words that name a surface, for `narrow_by_text`.
 # masks:       object names that contain cue words, blanked out before cues are matched.
 # command_verbs, command_fillers: a clause opening with such a verb (after fillers) is an instruction.
-# needs:       the entries. Each has `description`, `cues` (`strong`: a phrase that says the need by itself;
+# needs:       the entries (`context: true`: a setting such as guests, read only when no other entry gives goals).
+#              Each has `description`, `cues` (`strong`: a phrase that says the need by itself;
 #              `weak`: a word that hints at it and needs the sentence's meaning to agree), `examples` (phrasings
 #              whose sentence embeddings the text is compared with) and `goals`, goal templates:
 #   role:            what the goal is about (required)
 #   state:           a GoalState (SLICED COOKED CLEANED ON OFF OPENED CLOSED BROKEN HOT COLD FILLED EMPTY PICKED)
 #   holds:           a role: the object must contain the first type of that role it can take
-#   into:            a role (or `home`): the objects go into the first receptacle type of that role that takes them
+#   into:            a role (or `home`): the objects go into the first receptacle type of that role that takes them;
+#                    with `state`, the state is the receptacle's, where it can take it ("shut in the safe")
+#                    (`home`: the first of the thing's usual homes in data/homes.yaml present that takes it)
 #   pick:            all (default: every type of the role present) | first (the first present whose goal is reachable)
 #   when:            alternatives, tried in order until one selects an instance: a state test (on off open closed
 #                    dirty filled) or a place. With a plain type list states are unknown: a test passes when the
@@ -29,11 +31,16 @@
 #                    `in` places fail (they cannot be known).
 #   count:           for `into`: each (default, every selected instance) or a number
 #   if_present / unless_present: roles; the template applies only if some / none of their types is present
+#   named:           prefer | only: narrow the role to the types the text names ("the egg is going off": the egg);
+#                    `only` gives nothing when it names none
+#   into_named:      prefer | only: the same for the receptacles of `into` ("read in bed": the book to the bed)
+#   unless_named:    roles: the template does not apply when the text names one of their types
 #   why:             the reason, written into the reading's notes
 
 roles:
   room_light: {types: [LightSwitch]}
   lamp: {types: [FloorLamp, DeskLamp]}
+  any_light: {types: [LightSwitch, DeskLamp, FloorLamp]}
   reading_light: {types: [DeskLamp, FloorLamp, LightSwitch]}
   candle: {types: [Candle]}
   television: {types: [Television]}
@@ -54,7 +61,7 @@ roles:
   fridge: {types: [Fridge]}
   bottled_drink: {types: [WineBottle, Bottle]}
   wine: {types: [WineBottle]}
-  sharp: {types: [Knife]}
+  sharp: {types: [Knife, ButterKnife]}
   knife_storage: {types: [Drawer, Cabinet]}
   stove: {types: [StoveKnob]}
   kitchen_appliance: {types: [StoveKnob, Microwave, Toaster, CoffeeMachine]}
@@ -70,6 +77,13 @@ roles:
   condiment: {types: [SaltShaker, PepperShaker]}
   pantry: {types: [Cabinet, Shelf, Drawer]}
   toast: {types: [BreadSliced]}
+  breakfast_food: {types: [BreadSliced, EggCracked, Apple]}
+  kettle: {types: [Kettle]}
+  cooking_pot: {types: [Pot]}
+  reheatable: {types: [Mug, Cup, Pot, Pan, Bowl, Plate, Potato, PotatoSliced, BreadSliced, EggCracked]}
+  towel: {types: [Towel, HandTowel]}
+  reading_place: {types: [Bed, Sofa, ArmChair, DiningTable, Desk, CoffeeTable, SideTable]}
+  work_place: {types: [Sofa, Bed, ArmChair, DiningTable, Desk, CoffeeTable]}
   hot_food: {types: [Potato, EggCracked, PotatoSliced, BreadSliced]}
   serving_dish: {types: [Plate, Bowl]}
   snack_food: {types: [Apple]}
@@ -78,6 +92,7 @@ roles:
   sandwich_part: {types: [BreadSliced, LettuceSliced, TomatoSliced]}
   plate: {types: [Plate]}
   bed: {types: [Bed]}
+  mirror: {types: [Mirror]}
   laundry: {types: [Cloth]}
   hamper: {types: [LaundryHamper]}
   garbage_can: {types: [GarbageCan]}
@@ -85,12 +100,24 @@ roles:
   pet_bowl: {types: [Bowl]}
   tissues: {types: [TissueBox]}
   bedside: {types: [SideTable, Dresser, Desk]}
-  valuables: {types: [Watch, CreditCard]}
+  valuables: {types: [Watch, CellPhone, CreditCard, KeyChain]}
   safe: {types: [Safe]}
-  table_setting: {types: [Plate, Fork, Cup]}
-  table: {types: [DiningTable, CoffeeTable, CounterTop]}
+  table_setting: {types: [Plate]}
+  table: {types: [DiningTable, CoffeeTable]}
+  counter: {types: [CounterTop]}
   romantic_setting: {types: [Plate]}
   toilet_paper: {types: [ToiletPaper]}
+  writing_tool: {types: [Pen, Pencil]}
+  wipe: {types: [PaperTowelRoll, Cloth, DishSponge]}
+  exercise_gear: {types: [Dumbbell, BasketBall, TennisRacket, BaseballBat]}
+  cushion: {types: [Pillow]}
+  seat: {types: [ArmChair, Sofa, Bed, Chair, Stool]}
+  portable: {flags: [pickupable]}
+  # what a small child can hurt themselves with or break, when it is left within reach
+  child_hazard: {types: [SprayBottle, SoapBottle, Dumbbell, BaseballBat, Pen, Pencil, Bowl, Plate,
+                         Cup, Mug, Vase, Statue, Candle, WineBottle, Bottle, CellPhone, RemoteControl, KeyChain]}
+  out_of_reach: {types: [Drawer, Cabinet, Shelf, ShelvingUnit]}
+  candle_place: {types: [CounterTop, SideTable, DiningTable, CoffeeTable, Shelf, Dresser]}
   toilet_paper_holder: {types: [ToiletPaperHanger]}
   hand_towel: {types: [HandTowel]}
   hand_towel_holder: {types: [HandTowelHolder]}
@@ -158,18 +185,6 @@ command_verbs: [put, place, set, move, slice, cut, chop, dice, wash, rinse, scru
 command_fillers: [please, can, could, would, will, you, kindly, now, then, first, next, and, just, also, go, to,
                   robot, hey, ok, okay]
 
-homes:
-  - {role: perishable_food, into: food_storage}
-  - {role: computer, into: computer_place}
-  - {role: stationery, into: stationery_place}
-  - {role: small_valuable, into: small_storage}
-  - {role: cutlery, into: cutlery_storage}
-  - {role: dishware, into: dish_storage}
-  - {role: condiment, into: pantry}
-  - {role: reading_material, into: tidy_storage}
-  - {role: laundry, into: hamper}
-  - {role: loose_item, into: tidy_storage}
-
 needs:
   sleep:
     description: going to bed or having a nap
@@ -213,7 +228,7 @@ needs:
     cues:
       strong: [make it dark, make the room dark, darken the room, darker in here, dark in here please, blackout,
                dim the lights, lights down, lights low]
-      weak: [darker, dim]
+      weak: [darker]
     examples:
       - can you make it darker in here
       - I want the room completely dark
@@ -227,7 +242,7 @@ needs:
     description: reading a book or the paper
     cues:
       strong: [read a book, to read, reading, read the paper, read the newspaper, read for a while, read in bed,
-               finish my novel]
+               finish my novel, a long read, curl up with a book]
       weak: [book, novel, newspaper, chapter, read]
     examples:
       - I'd like to read for a bit
@@ -235,14 +250,16 @@ needs:
       - time to read the paper
       - I can't see the page
     goals:
-      - {role: reading_light, pick: first, state: "ON", why: "reading needs light, a lamp first"}
-      - {role: reading_material, pick: first, state: PICKED, why: "hand over something to read, a book first"}
+      - {role: reading_light, pick: first, state: "ON", when: ["off"],
+         why: "reading needs light: a lamp first, if no light is on"}
+      - {role: reading_material, pick: first, named: prefer, into: reading_place, into_named: only,
+         why: "the book goes where the reader says they will be (in bed, at the table)"}
 
   hot_drink:
     description: a hot drink (coffee, tea, cocoa)
     cues:
-      strong: [cup of coffee, cup of tea, hot drink, make coffee, make some coffee, make tea, brew, coffee, tea,
-               espresso, cocoa, hot chocolate, cuppa, latte, cappuccino, caffeine]
+      strong: [cup of coffee, hot drink, make coffee, make some coffee, coffee, espresso, cocoa, hot chocolate, latte,
+               cappuccino, caffeine, stay awake, keep me awake, keep awake, pick-me-up, wake me up]
       weak: [warm drink, mug]
     examples:
       - I could really use a coffee
@@ -255,6 +272,47 @@ needs:
          why: "with no coffee machine, fill a mug with water"}
       - {role: hot_drink_vessel, pick: first, state: HOT, unless_present: [coffee_maker],
          why: and heat it}
+
+  tea:
+    description: a cup of tea (water boiled in a kettle)
+    cues:
+      strong: [cup of tea, make tea, make some tea, tea, cuppa, brew, put the kettle on, pot of tea, builder's tea]
+      weak: [kettle, teabag]
+    examples:
+      - I'd love a cup of tea
+      - put the kettle on, would you
+      - time for a brew
+    goals:
+      - {role: kettle, state: FILLED, why: tea starts with a kettle of water}
+      - {role: kettle, state: HOT, why: boiled on the stove}
+      - {role: hot_drink_vessel, pick: first, state: FILLED, unless_present: [kettle],
+         why: "with no kettle, fill a mug with water"}
+      - {role: hot_drink_vessel, pick: first, state: HOT, unless_present: [kettle], why: and heat it}
+
+  reheat:
+    description: food or a drink that has gone cold and should be warm again
+    cues:
+      strong: [gone cold, stone cold, warm it up, warm it through, warm up the, heat it up, heat up the, reheat,
+               warmed up, heated up, leftovers for lunch, leftovers for dinner]
+      weak: [lukewarm, cold]
+    examples:
+      - my coffee has gone cold
+      - could you warm up what's left from last night
+      - the soup needs reheating
+    goals:
+      - {role: reheatable, pick: first, named: only, state: HOT, why: "what has gone cold, the thing named, made hot"}
+
+  pasta:
+    description: boiling pasta (a pot of water on the stove)
+    cues:
+      strong: [pasta, spaghetti, noodles, macaroni, boil some water, boil water, pasta night]
+      weak: [boil]
+    examples:
+      - let's have spaghetti tonight
+      - I'm making pasta for dinner
+    goals:
+      - {role: cooking_pot, pick: first, state: FILLED, why: pasta is boiled in a pot of water}
+      - {role: cooking_pot, pick: first, state: HOT, why: the water heated on the stove}
 
   cold_drink:
     description: a cold drink
@@ -284,7 +342,8 @@ needs:
   breakfast:
     description: breakfast
     cues:
-      strong: [breakfast, brunch, some toast, a slice of toast, piece of toast, toast and, first meal of the day]
+      strong: [breakfast, brunch, some toast, a slice of toast, piece of toast, toast and, first meal of the day,
+               boiled egg, fried egg, scrambled egg, an egg]
       weak: [morning, toast]
     examples:
       - what's for breakfast
@@ -292,8 +351,8 @@ needs:
       - could you make breakfast
       - I'm starving this morning
     goals:
-      - {role: toast, pick: first, state: COOKED, why: toast is the simplest breakfast}
-      - {role: coffee_maker, state: "ON", holds: hot_drink_vessel, why: and a coffee with it}
+      - {role: breakfast_food, pick: first, named: prefer, state: COOKED,
+         why: "what was asked for cooked, else toast, the simplest breakfast"}
 
   meal:
     description: a cooked meal, cooking dinner or lunch
@@ -346,6 +405,7 @@ needs:
 
   guests:
     description: guests arriving
+    context: true
     cues:
       strong: [guests, visitors, company is coming, people are coming over, friends are coming, coming over, coming round, come round,
                come over, visit us, visiting, in-laws, expecting someone]
@@ -355,8 +415,9 @@ needs:
       - my parents are coming to visit
       - some friends are dropping by later
     goals:
-      - {role: room_light, state: "ON", why: a lit home to welcome people}
+      - {role: room_light, state: "ON", when: ["off"], why: a lit home to welcome people}
       - {role: dishware, state: CLEANED, when: [dirty], why: no dirty dishes on show}
+      - {role: mirror, state: CLEANED, when: [dirty], why: a clean mirror for visitors}
       - {role: loose_item, into: home, when: [on_floor], why: nothing left lying on the floor}
       - {role: bed, state: CLEANED, when: [dirty], why: the bed made}
 
@@ -446,7 +507,7 @@ needs:
     description: safety with small children around
     cues:
       strong: [kids, children, child, toddler, baby, little one, childproof, child-proof, babyproof, grandkids, grandchildren,
-               grandchild,
+               grandchild, little nephew, little niece, toddler nephew, toddler niece,
                the kids are still up, safe for the kids]
       weak: [safe, safety, dangerous, hurt themselves]
     examples:
@@ -456,7 +517,9 @@ needs:
       - the baby is crawling everywhere
     goals:
       - {role: sharp, into: knife_storage, when: [out], why: knives out of children's reach}
-      - {role: stove, state: "OFF", why: no hot stove near children}
+      - {role: child_hazard, named: only, into: out_of_reach, into_named: prefer, state: CLOSED, when: [out],
+         why: "what the text names as a danger put away out of reach (where it says, if it does)"}
+      - {role: stove, state: "OFF", when: ["on"], why: no hot stove near children}
       - {role: candle, state: "OFF", when: ["on"], why: no open flame near children}
 
   privacy:
@@ -487,7 +550,7 @@ needs:
       - {role: room_light, state: "OFF", why: no lights on in an empty home}
       - {role: lamp, state: "OFF", when: ["on"], why: lamps off too}
       - {role: screen, state: "OFF", when: ["on"], why: screens off}
-      - {role: stove, state: "OFF", why: never leave the stove on}
+      - {role: stove, state: "OFF", when: ["on"], why: never leave the stove on}
       - {role: kitchen_appliance, state: "OFF", when: ["on"], why: appliances that are running switched off}
       - {role: faucet, state: "OFF", when: ["on"], why: no running tap}
       - {role: candle, state: "OFF", when: ["on"], why: no burning candle}
@@ -534,7 +597,7 @@ needs:
   bath:
     description: taking a bath
     cues:
-      strong: [take a bath, have a bath, run a bath, bath time, bathtime, bubble bath, soak in the tub, bathe]
+      strong: [take a bath, have a bath, run a bath, bath time, bathtime, bubble bath, soak in the tub]
       weak: [bath, tub, soak]
     examples:
       - I'd like to take a bath
@@ -542,7 +605,7 @@ needs:
       - time for a long soak in the tub
     goals:
       - {role: faucet, state: "ON", if_present: [bathtub], why: the tap running into the tub}
-      - {role: room_light, state: "ON", why: the bathroom light on}
+      - {role: room_light, state: "ON", when: ["off"], why: the bathroom light on}
 
   shower:
     description: taking a shower
@@ -555,19 +618,19 @@ needs:
     goals:
       - {role: shower_head, state: "ON", why: the shower running}
       - {role: shower_screen, pick: first, state: CLOSED, why: the curtain or door closed so water stays in}
-      - {role: room_light, state: "ON", why: the bathroom light on}
+      - {role: room_light, state: "ON", when: ["off"], why: the bathroom light on}
 
   brush_teeth:
     description: brushing teeth
     cues:
-      strong: [brush my teeth, brush teeth, brushing teeth, brush your teeth, floss, toothbrush, toothpaste]
-      weak: [teeth, dentist, mouthwash]
+      strong: [brush my teeth, brush teeth, brushing teeth, brush your teeth, floss, clean my teeth]
+      weak: [teeth, dentist, mouthwash, toothbrush, toothpaste]
     examples:
       - I need to brush my teeth
       - let me clean my teeth before bed
     goals:
       - {role: faucet, state: "ON", why: water at the sink}
-      - {role: room_light, state: "ON", why: light to see by}
+      - {role: room_light, state: "ON", when: ["off"], why: light to see by}
 
   wash_hands:
     description: washing hands
@@ -610,16 +673,17 @@ needs:
     description: working or studying at a desk
     cues:
       strong: [work from home, working from home, study, studying, homework, get some work done, work on my,
-               revise for, revision, essay, deadline, emails, answer my email, office work, at my desk]
+               revise for, revision, essay, deadline, emails, answer my email, office work, at my desk,
+               working from the, work from the, working late, work late]
       weak: [work, exam, desk, computer, laptop, meeting]
     examples:
       - I have to get some work done
       - time to study for my exam
       - I need to finish my homework
     goals:
-      - {role: reading_light, pick: first, state: "ON", why: "light on the desk, a desk lamp first"}
       - {role: computer, pick: first, state: "ON", why: the computer on}
-      - {role: laptop, state: OPENED, why: a laptop is used open}
+      - {role: laptop, into: work_place, into_named: only,
+         why: "the laptop brought to where they will work (the sofa, the bed), if they say"}
 
   headache:
     description: a headache or migraine
@@ -635,7 +699,6 @@ needs:
       - {role: lamp, state: "OFF", when: ["on"], why: lamps off}
       - {role: television, state: "OFF", when: ["on"], why: quiet}
       - {role: window_cover, state: CLOSED, when: [open], why: dark}
-      - {role: drinking_vessel, pick: first, state: FILLED, why: a glass of water}
 
   feeling_cold:
     description: feeling cold
@@ -734,9 +797,9 @@ needs:
   sick_in_bed:
     description: someone ill in bed
     cues:
-      strong: [sick, ill, poorly, a cold, the flu, fever, unwell, feeling rough, under the weather, runny nose,
-               sneezing, coughing]
-      weak: [tissue, tissues, nose, cough, rest]
+      strong: [sick, ill, poorly, the flu, a fever, high temperature, unwell, feeling rough, under the weather,
+               coughing]
+      weak: [cough, rest]
     examples:
       - I'm sick and staying in bed
       - I think I'm coming down with the flu
@@ -744,6 +807,143 @@ needs:
     goals:
       - {role: drinking_vessel, pick: first, state: FILLED, why: water to stay hydrated}
       - {role: tissues, into: bedside, count: 1, why: tissues within reach of the bed}
+
+  runny_nose:
+    description: a runny nose (a cold, hay fever) that needs tissues
+    cues:
+      strong: [hay fever, runny nose, blow my nose, sneezing, sniffles, sniffling, got a cold, caught a cold, have a cold,
+               stinking cold, head cold, streaming cold, heavy cold, allergies, need a tissue, blocked nose, stuffy nose]
+      weak: [tissue, tissues, nose, sneeze]
+    examples:
+      - my nose won't stop running
+      - I keep sneezing
+      - I've caught a cold
+    goals:
+      - {role: tissues, state: PICKED, why: tissues brought to hand}
+
+  dry_off:
+    description: drying off after a bath, shower or swim
+    cues:
+      strong: [dry off, dry myself, get dry, out of the bath, out of the shower, out of the tub, after my swim,
+               after that swim, soaking wet, dripping wet, where's my towel, need a towel]
+      weak: [towel, wet, dripping, swim]
+    examples:
+      - I'm soaking wet, pass me something to dry with
+      - I'm just getting out of the shower
+    goals:
+      - {role: towel, pick: first, state: PICKED, why: a towel handed over to dry with}
+
+  daylight:
+    description: wanting daylight or sunshine in the room
+    cues:
+      strong: [daylight, let the light in, let the sun in, let some light in, natural light, sunshine in,
+               feel the sun, sun's come out, sun has come out, open the curtains]
+      weak: [sun, sunshine, sunny]
+    examples:
+      - let's get some sunshine in here
+      - the sun is out at last and I want to enjoy it indoors
+      - it's a lovely bright day, open up
+    goals:
+      - {role: window_cover, state: OPENED, when: [closed], why: open blinds let the daylight in}
+
+  candlelight:
+    description: candlelight, or a candle for a nice smell
+    cues:
+      strong: [by candlelight, candlelight, candle light, light a candle, light the candle, light some candles,
+               candles lit]
+      weak: [candle, candles]
+    examples:
+      - I'd like to sit with a candle burning
+      - let's have the candles going tonight
+    goals:
+      - {role: candle, into: candle_place, when: [on_floor], why: "a candle is lit on a table or shelf, never the floor"}
+      - {role: candle, state: "ON", why: the candle lit}
+      - {role: room_light, state: "OFF", if_present: [candle], why: candlelight needs the light off}
+
+  nice_smell:
+    description: making a room smell nice (a scented candle)
+    cues:
+      strong: [smell nice, smells nice, nice smell, smell lovely, smell fresh, smell good, scented candle, stinks in here,
+               musty]
+      weak: [smell, fragrance]
+    examples:
+      - I want the place to smell lovely for tonight
+      - can we make it smell nicer in here
+    goals:
+      - {role: candle, into: candle_place, when: [on_floor], why: "a candle is lit on a table or shelf, never the floor"}
+      - {role: candle, state: "ON", why: a burning scented candle freshens the air}
+
+  power_cut:
+    description: a power cut or flickering power (candles for light)
+    cues:
+      strong: [power cut, power outage, power is out, power's out, power keeps flickering, lights are flickering,
+               lights keep flickering, flickering, electricity is out, storm coming, thunderstorm]
+      weak: [storm, outage]
+    examples:
+      - the electricity has gone off
+      - there's a thunderstorm and the lights might go
+    goals:
+      - {role: candle, state: "ON", why: a candle gives light when the power fails}
+
+  find_thing:
+    description: looking for a personal thing (hand it over)
+    cues:
+      strong: [where are my, where's my, where is my, where have my, where did i put my, where the heck, where on earth,
+               can't find my, cannot find my, can never find, lost my, misplaced my, find my, looking for my]
+      weak: [where, lost, misplaced]
+    examples:
+      - has anyone seen my glasses
+      - I've lost my keys again
+    goals:
+      - {role: portable, named: only, state: PICKED, why: "the thing named, found and handed over"}
+
+  workout:
+    description: exercise at home
+    cues:
+      strong: [workout, work out, exercise, lift weights, lifting weights, gym session, training session, keep fit,
+               arm day, shoot some hoops, tennis practice]
+      weak: [fit, muscles, gym, training]
+    examples:
+      - time for some exercise
+      - I want to do some weights
+    goals:
+      - {role: exercise_gear, pick: first, named: prefer, state: PICKED, why: "the gear for it, weights first"}
+
+  spill:
+    description: a spill to wipe up
+    cues:
+      strong: [spilt, spilled, spill, spillage, knocked over my, wipe up, mop up, sticky mess, all over the floor,
+               all over the counter, all over the worktop, all over the table]
+      weak: [puddle, drip, leak]
+    examples:
+      - I've knocked my drink over
+      - there's juice everywhere
+    goals:
+      - {role: wipe, pick: first, state: PICKED, why: "something to wipe it with, paper towel first"}
+
+  writing:
+    description: writing something down
+    cues:
+      strong: [jot down, write down, note down, make a note, write a note, shopping list, to-do list, write a letter,
+               sign a card, fill in a form, sign the form, take notes]
+      weak: [note, list, sign]
+    examples:
+      - I need to write something down
+      - let me make a list
+    goals:
+      - {role: writing_tool, pick: first, named: prefer, state: PICKED, why: "a pen to write with"}
+
+  sore_back:
+    description: a sore back (a cushion to lean on where they sit)
+    cues:
+      strong: [my back, back's killing me, back is killing me, back hurts, sore back, bad back, backache,
+               done my back in, cushion behind me]
+      weak: [back, cushion, comfy]
+    examples:
+      - my back is aching
+      - I need something to support my back
+    goals:
+      - {role: cushion, into: seat, into_named: only, count: 1, why: "a cushion on the seat they name"}
 
   relax:
     description: relaxing, winding down
@@ -772,24 +972,27 @@ needs:
       - {role: room_light, state: "OFF", if_present: [candle], why: the bright light off}
       - {role: wine, state: COLD, why: chilled wine}
       - {role: romantic_setting, into: table, count: 2, why: two plates on the table}
+      - {role: romantic_setting, into: counter, count: 2, unless_present: [table], why: "no table: on the counter"}
 
   set_table:
     description: setting the table for a meal
     cues:
-      strong: [set the table, lay the table, dinner is ready, food is ready, table for dinner, time to eat]
+      strong: [set the table, lay the table, dinner is ready, food is ready, table for dinner, time to eat,
+               lunch is ready, breakfast is ready, supper is ready, ready to serve, nothing to eat off, eat off]
       weak: [table]
     examples:
       - please lay the table
       - dinner is almost ready, get the table set
     goals:
-      - {role: table_setting, into: table, count: 1, why: "a plate, a fork and a glass on the table"}
+      - {role: table_setting, into: table, count: 1, why: "a plate on the table to eat off"}
+      - {role: table_setting, into: counter, count: 1, unless_present: [table], why: "no table: on the counter"}
 
   groceries:
     description: putting the shopping away
     cues:
       strong: [groceries, grocery, shopping bags, back from the shop, back from the supermarket, put the shopping away,
-               unpack the shopping, did the shopping, the shopping]
-      weak: [shopping, supermarket, bought]
+               unpack the shopping, did the shopping, done the shopping]
+      weak: [supermarket, bought]
     examples:
       - I just got back from the supermarket
       - can you unpack the shopping
@@ -797,16 +1000,32 @@ needs:
     goals:
       - {role: perishable_food, into: home, when: [on_surface], why: fresh food into the fridge}
 
+  food_going_off:
+    description: fresh food left out that will spoil
+    cues:
+      # not "go off" alone: alarms and bombs go off too
+      strong: [go off if, going off if, going soft, going bad, go bad, spoil, spoiling, going to rot, rotting,
+               sitting out, sits out, left out all day, going brown, gone mouldy, turn mouldy]
+      weak: [fresh, stale, soft, warm]
+    examples:
+      - the milk will spoil if it stays out
+      - that fruit is going to rot on the counter
+    goals:
+      - {role: perishable_food, named: prefer, into: food_storage, when: [not_in_fridge],
+         why: "food that would spoil into the fridge, the food named if any"}
+
   need_light:
     description: too dark to see
     cues:
-      strong: [too dark, can't see, cannot see, it's dark, pitch black, dark in here, need some light, lights on]
+      strong: [too dark, can't see, cannot see, it's dark, pitch black, dark in here, need some light, lights on,
+               dim in here, bit dim, too dim, so dim, barely see, hardly see, getting dark, more light]
       weak: [dark, gloomy]
     examples:
       - it's so dark in here I can't see a thing
       - I need some light
     goals:
-      - {role: room_light, state: "ON", why: the room light on}
+      - {role: any_light, pick: first, state: "ON", when: ["off"],
+         why: "a light that is off switched on: the room light first, else a lamp"}
 
   too_bright:
     description: too much light or sun
@@ -817,8 +1036,8 @@ needs:
       - the sun is right in my eyes
       - it's far too bright in here
     goals:
-      - {role: window_cover, state: CLOSED, why: the blinds drawn}
-      - {role: lamp, state: "OFF", when: ["on"], why: lamps off}
+      - {role: window_cover, state: CLOSED, unless_named: [lamp], why: the blinds drawn}
+      - {role: lamp, named: prefer, state: "OFF", when: ["on"], why: "lamps off, the one named if any"}
 
   quiet:
     description: quiet, someone is asleep or needs calm
@@ -838,11 +1057,12 @@ needs:
     description: keeping valuables safe
     cues:
       strong: [valuables, burglar, burglars, break-in, break in, thieves, robbed, lock up my, keep safe, jewellery,
-               jewelry]
+               jewelry, don't trust, house-sitter, house sitter, decorators, workmen, builders, leaving my phone out,
+               leave my phone out, nervous about leaving]
       weak: [steal, stolen, safe, secure]
     examples:
       - I'm worried about burglars
       - put my valuables somewhere safe
     goals:
-      - {role: valuables, into: safe, when: [not_in_safe], why: valuables in the safe}
-      - {role: safe, state: CLOSED, why: the safe shut}
+      - {role: valuables, named: prefer, into: safe, state: CLOSED, when: [not_in_safe],
+         why: "valuables shut in the safe, the ones named if any"}
