@@ -158,6 +158,11 @@ class PlanOutcome:
     def ok(self) -> bool:
         return self.failure is None
 
+    @property
+    def partial(self) -> bool:
+        """Part of the instruction was not understood (``proposal.ungrounded``): the plan covers only the rest."""
+        return self.proposal is not None and self.proposal.partial
+
     def write(self, directory: str | Path) -> tuple[str, ...]:
         """Write the run's files into ``directory`` (created if missing); returns their names.
 

@@ -256,7 +256,7 @@ needs:
          why: "the book goes where the reader says they will be (in bed, at the table)"}
 
   hot_drink:
-    description: a hot drink (coffee, tea, cocoa)
+    description: a hot drink (coffee, cocoa; tea is `tea`)
     cues:
       strong: [cup of coffee, hot drink, make coffee, make some coffee, coffee, espresso, cocoa, hot chocolate, latte,
                cappuccino, caffeine, stay awake, keep me awake, keep awake, pick-me-up, wake me up]
@@ -507,7 +507,7 @@ needs:
     description: safety with small children around
     cues:
       strong: [kids, children, child, toddler, baby, little one, childproof, child-proof, babyproof, grandkids, grandchildren,
-               grandchild, little nephew, little niece, toddler nephew, toddler niece,
+               grandchild, little nephew, little niece,
                the kids are still up, safe for the kids]
       weak: [safe, safety, dangerous, hurt themselves]
     examples:
@@ -825,7 +825,7 @@ needs:
     description: drying off after a bath, shower or swim
     cues:
       strong: [dry off, dry myself, get dry, out of the bath, out of the shower, out of the tub, after my swim,
-               after that swim, soaking wet, dripping wet, where's my towel, need a towel]
+               after a swim, after swimming, soaking wet, dripping wet, where's my towel, need a towel]
       weak: [towel, wet, dripping, swim]
     examples:
       - I'm soaking wet, pass me something to dry with
@@ -841,7 +841,7 @@ needs:
       weak: [sun, sunshine, sunny]
     examples:
       - let's get some sunshine in here
-      - the sun is out at last and I want to enjoy it indoors
+      - such a sunny day, I want the sunshine in here
       - it's a lovely bright day, open up
     goals:
       - {role: window_cover, state: OPENED, when: [closed], why: open blinds let the daylight in}
@@ -876,7 +876,7 @@ needs:
   power_cut:
     description: a power cut or flickering power (candles for light)
     cues:
-      strong: [power cut, power outage, power is out, power's out, power keeps flickering, lights are flickering,
+      strong: [power cut, power outage, power is out, power's out, lights are flickering,
                lights keep flickering, flickering, electricity is out, storm coming, thunderstorm]
       weak: [storm, outage]
     examples:
@@ -1057,8 +1057,7 @@ needs:
     description: keeping valuables safe
     cues:
       strong: [valuables, burglar, burglars, break-in, break in, thieves, robbed, lock up my, keep safe, jewellery,
-               jewelry, don't trust, house-sitter, house sitter, decorators, workmen, builders, leaving my phone out,
-               leave my phone out, nervous about leaving]
+               jewelry, don't trust, house-sitter, house sitter, decorators, workmen, builders, tradesmen]
       weak: [steal, stolen, safe, secure]
     examples:
       - I'm worried about burglars
