@@ -47,22 +47,40 @@ def _table(name: str) -> list[tuple[str, ...]]:
     return list(table.rows)
 
 
-def test_table_ii_rates_per_category_with_published_numbers() -> None:
-    rows = {(r[0], r[2]): r for r in _table("table2")}
-    assert rows[("scale-plan", "simple")][3:7] == ("2", "50.0", "75.0", "75.0")
-    assert rows[("scale-plan", "overall")][3:5] == ("3", "66.7")
-    assert rows[("scale-plan", "overall")][7] == "78.0"  # the paper's TCR, from bench/published.py
-    assert rows[("llm+p", "overall")][4] == NEEDS_MODEL
-    assert ("no-ef", "overall") not in rows  # ablations are Table III
+def test_table_ii_in_the_papers_layout_with_every_published_row() -> None:
+    table = next(t for t in build_tables(JOBS) if t.name == "table2")
+    assert table.columns[2:6] == ("Simple No. Tasks", "Simple TCR", "Simple GCR", "Simple ER")
+    assert table.columns[-3:] == ("Overall TCR", "Overall GCR", "Overall ER")
+    rows = {(r[0], r[1]): r for r in table.rows}
+    ours = rows[("scale-plan", "offline")]
+    assert ours[2:6] == ("2", "50.0", "75.0", "75.0") and ours[-3] == "66.7"
+    assert rows[("llm+p", "offline")][3] == NEEDS_MODEL
+    # the paper's Table II in full: every method, every category, after our run of the same method
+    paper = {r[0]: r for r in table.rows if r[1] == "GPT-5.2 (paper)"}
+    assert list(paper) == ["LLM as a Planner", "LLM+P (PDDL based)", "LaMMA-P (PDDL plan only)",
+                           "LaMMA-P (LLM corrected)", "Scale Plan (Ours)"]
+    assert paper["Scale Plan (Ours)"][2:] == ("25", "92", "95", "98", "17", "59", "75", "92", "7", "71", "71", "82",
+                                              "78", "85", "94")
+    assert paper["LLM+P (PDDL based)"][-3:] == ("39", "50", "67")
+    names = [r[0] for r in table.rows]
+    assert names.index("scale-plan") + 1 == names.index("Scale Plan (Ours)")
+    assert ("no-ef", "offline") not in rows  # ablations are Table III
 
 
-def test_table_iii_and_iv_and_clutter() -> None:
-    ablations = {r[0]: r for r in _table("table3")}
-    assert ablations["no-ef"][2:4] == ("1", "0.0") and ablations["no-ef"][6] == "1.000"
-    assert ablations["scale-plan"][6] == "0.100"
-    timing = {(r[0], r[2]): r for r in _table("table4")}
-    assert timing[("no-ef", "overall")][4] == "4.000"
-    assert ("llm+p", "overall") not in timing
+def test_table_iii_per_category_and_iv_and_clutter() -> None:
+    table3 = next(t for t in build_tables(JOBS) if t.name == "table3")
+    ablations = {r[0]: r for r in table3.rows}
+    assert ablations["no-ef"][2:4] == ("1", "0.0") and ablations["no-ef"][-2] == "1.000"
+    assert ablations["scale-plan"][-2] == "0.100"
+    assert ablations["No-EF + Joint Task Planning (JTP)"][2:6] == ("25", "80", "85", "96")
+    assert ablations["LLM-Based Shallow Filtering (LLM-SF)"][10:14] == ("7", "57", "64", "85")
+    assert ablations["ScalePlan (Full Model)"][-5:-2] == ("78", "85", "94")
+    timing = {r[0]: r for r in next(t for t in build_tables(JOBS) if t.name == "table4").rows}
+    assert timing["no-ef"][2] == "4.000" and timing["no-ef"][-1] == "4.000"
+    assert timing["LaMMA-P (LLM corrected)"][2:] == ("57", "67.6", "83", "64.39")
+    detail = {(r[0], r[2]): r for r in _table("table4-detail")}
+    assert detail[("no-ef", "overall")][4] == "4.000"
+    assert ("llm+p", "overall") not in detail
     clutter = {(r[0], r[2]): r for r in _table("clutter")}
     assert clutter[("scale-plan", "0")][4] == "66.7" and clutter[("scale-plan", "100")][5] == "1.500"
 
@@ -82,11 +100,12 @@ def test_report_command_prints_and_writes_markdown_and_csv(tmp_path: Path,
     printed = capsys.readouterr().out
     assert "Table II" in printed and "Failure analysis" in printed
     markdown = (tmp_path / "report.md").read_text()
-    assert "### Table III" in markdown and "| scale-plan | offline | simple | 2 | 50.0 |" in markdown
+    assert "### Table III" in markdown and "| scale-plan | offline | 2 | 50.0 | 75.0 | 75.0 |" in markdown
+    assert "Scale-Plan: Scalable Language-Enabled Task Planning" in markdown  # the citation
     table2 = list(csv.reader(io.StringIO((tmp_path / "table2.csv").read_text())))
-    assert table2[0][:4] == ["Method", "LLM", "Category", "No. tasks"]
-    assert {p.name for p in tmp_path.glob("*.csv")} == {"table2.csv", "table3.csv", "table4.csv", "clutter.csv",
-                                                        "failures.csv"}
+    assert table2[0][:4] == ["Method", "LLM", "Simple No. Tasks", "Simple TCR"]
+    assert {p.name for p in tmp_path.glob("*.csv")} == {"table2.csv", "table3.csv", "table4.csv",
+                                                        "table4-detail.csv", "clutter.csv", "failures.csv"}
     assert main(["report", str(tmp_path / "missing")]) == 2
     assert "no results.sqlite" in capsys.readouterr().err
 
@@ -120,10 +139,11 @@ def test_a_clean_run_that_misses_goals_is_grounding_and_a_complete_one_has_no_ca
 
 
 def test_paper_numbers_only_beside_mat2_thor_results(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    (table,) = [t for t in build_tables(JOBS, paper=False) if t.name == "table2"]
-    assert all(row[7:] == ("", "", "") for row in table.rows)
+    for table in build_tables(JOBS, paper=False)[:3]:
+        assert all(row[1] == "offline" for row in table.rows)  # no paper rows
+        assert not any(c.startswith("Vague") for c in table.columns)  # nor the paper's categories
     with ResultStore(tmp_path / RESULTS_FILE) as store:
         store.add(JOBS[0])
         store.set_meta("task_files", '["mat-thor.jsonl"]')
     assert main(["report", str(tmp_path), "--no-write"]) == 0
-    assert "paper columns left blank" in capsys.readouterr().out
+    assert "the paper's rows are left out" in capsys.readouterr().out

@@ -39,14 +39,30 @@ def test_graph_is_cached_and_deterministic() -> None:
     assert "pickup -> slice" in graph.to_text()
 
 
-def test_negative_preconditions_and_deletes_make_no_edges() -> None:
+def test_a_delete_effect_satisfies_a_negative_precondition() -> None:
     p = Predicate("p", (TypedName("?x"),))
     closer = ActionSchema("closer", (TypedName("?x"),), del_effects=(Atom("p", ("?x",)),))
     needs_not = ActionSchema(
         "needs-not", (TypedName("?x"),), (Literal(Atom("p", ("?x",)), positive=False),), (Atom("q", ("?x",)),)
     )
-    d = Domain("d", predicates=(p, Predicate("q", (TypedName("?x"),))), actions=(closer, needs_not))
-    assert action_graph(d).edges == ()
+    needs_p = ActionSchema("needs-p", (TypedName("?x"),), (Literal(Atom("p", ("?x",))),), (Atom("q", ("?x",)),))
+    d = Domain("d", predicates=(p, Predicate("q", (TypedName("?x"),))), actions=(closer, needs_not, needs_p))
+    graph = action_graph(d)
+    assert graph.strict_edges == (("closer", "needs-not"),)  # PRE(needs-not) = {¬p(object)} ⊆ EFF(closer)
+    assert graph.relaxed_edges == ()  # nothing adds p: (p ?x) can only hold initially, so it is not in PRE
+    assert [str(s) for s in graph.pre[graph.nodes.index("needs-not")]] == ["¬p(object)"]
+    assert graph.pre[graph.nodes.index("needs-p")] == ()
+
+
+def test_household_put_needs_open() -> None:
+    """The modelling gap of the positive-only graph: PutObject's ¬shut(item) now has an edge from OpenObject."""
+    from scaleplan.domains import load_domain
+
+    graph = action_graph(load_domain("household"))
+    assert "openobject" in graph.predecessors("putobject")
+    assert "openobject" in graph.backward_closure(("putobject",))
+    # restoring a free hand: PutObject after SliceObject (the paper's failure case (b)) is reachable too
+    assert {"putobject", "drophandobject", "pickupobject"} <= set(graph.backward_closure(("sliceobject",)))
 
 
 def test_unrelated_types_do_not_match() -> None:

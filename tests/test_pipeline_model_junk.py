@@ -255,7 +255,7 @@ def test_model_junk_gives_an_outcome(data: st.DataObject, scene: str, mode: Mode
        filtering=st.sampled_from(tuple(Filtering)), joint=st.booleans())
 def test_model_junk_in_the_ablations(data: st.DataObject, scene: str, mode: Mode, filtering: Filtering,
                                      joint: bool) -> None:
-    if filtering is Filtering.ACTION_GRAPH:
+    if filtering in (Filtering.GRAPH, Filtering.RELEVANCE):
         joint = True  # the plain pipeline is the test above
     run(data, PlanRequest(instruction_for(scene), scene=scene, mode=mode, execute=True, filtering=filtering,
                           joint_decompose_allocate=joint))

@@ -75,7 +75,7 @@ def _pipeline(
     context: JobContext,
     *,
     mode: Mode,
-    filtering: Filtering = Filtering.ACTION_GRAPH,
+    filtering: Filtering | None = None,
     joint: bool = False,
     planner: str = "builtin",
     offline: bool = False,

@@ -1,8 +1,10 @@
 """Tables from stored benchmark results, in the layout of the paper's Tables II-IV.
 
-- Table II: per method and category, No. tasks, TCR, GCR, ER (and overall), the paper's numbers beside;
-- Table III: the ablations (and Scale-Plan) overall, with the filtering ratios |O_fil|/|O|, |A_fil|/|A|;
-- Table IV: planning time (model and compute), model calls and tokens, makespan, robots used, repairs;
+- Table II: per method, per category No. Tasks, TCR, GCR, ER, then overall - one row per run, the paper's row
+  (every method it reports, :mod:`scaleplan.bench.published`) after ours, in the paper's order;
+- Table III: the ablations (and Scale-Plan) in the same layout, with the filtering ratios |O_fil|/|O|, |A_fil|/|A|;
+- Table IV: planning time per category, ours and the paper's; table4-detail splits ours into model and
+  compute time, model calls and tokens, makespan, robots used, repairs;
 - clutter: TCR and planning time per number of added objects, per method;
 - failures: every job that did not complete, grouped by cause, with its unmet goal entries and first failing step.
 
@@ -22,7 +24,7 @@ from dataclasses import dataclass
 
 from scaleplan.bench.jobs import Cause, JobResult, JobStatus
 from scaleplan.bench.methods import METHODS
-from scaleplan.bench.published import SOURCES, published
+from scaleplan.bench.published import PaperRow, paper_tables
 from scaleplan.scoring.metrics import CATEGORY_ORDER, OVERALL
 
 NEEDS_MODEL = "needs a model"
@@ -133,47 +135,85 @@ def _rates(jobs: Sequence[JobResult]) -> tuple[str, str, str, str]:
     )
 
 
-def _paper(method: str, category: str, show: bool) -> tuple[str, str, str]:
-    if not show:
-        return ("", "", "")
-    return tuple(_pct(published(method, category, m)) for m in ("tcr", "gcr", "er"))  # type: ignore[return-value]
+def _table_categories(results: Results) -> list[str]:
+    """The category columns: ours, and the paper's when its numbers are shown (overall last)."""
+    ours = {c for c in results.categories() if c != OVERALL}
+    if results.paper:
+        ours |= set(paper_tables().categories)
+    return [*sorted(ours, key=_category_key), OVERALL]
+
+
+def _wide_columns(categories: Sequence[str], metrics: Sequence[str] = ("TCR", "GCR", "ER")) -> tuple[str, ...]:
+    """The paper's layout: per category its No. Tasks and metrics; overall without a task count."""
+    columns = ["Method", "LLM"]
+    for category in categories:
+        title = category.capitalize()
+        columns += ([] if category == OVERALL or len(metrics) == 1 else [f"{title} No. Tasks"])
+        columns += [f"{title} {m}" for m in metrics]
+    return tuple(columns)
+
+
+def _our_wide_row(results: Results, method: str, llm: str, categories: Sequence[str]) -> list[str]:
+    cells = [method, llm]
+    for category in categories:
+        jobs = results.select(method, llm, category=category)
+        rates = _rates(jobs) if jobs else ("0", "", "", "")
+        cells += list(rates[1:] if category == OVERALL else rates)
+    return cells
+
+
+def _paper_wide_row(row: PaperRow, categories: Sequence[str]) -> list[str]:
+    paper = paper_tables()
+    tasks = dict(paper.tasks)
+    cells = [row.paper_name, paper.model]
+    for category in categories:
+        values = row.get(category)
+        shown = [f"{100 * v:.0f}" for v in values] if values is not None else ["", "", ""]
+        cells += shown if category == OVERALL else [str(tasks.get(category, "")) if values else "", *shown]
+    return cells
+
+
+def _paper_order(results: Results, table: str, kinds: Sequence[str]) -> list[tuple[str, str] | PaperRow]:
+    """Rows in the paper's order: each paper method's runs of ours, then the paper's row; then our other runs."""
+    runs = [r for r in results.runs() if _kind(r[0]) in kinds]
+    order: list[tuple[str, str] | PaperRow] = []
+    if results.paper:
+        for row in paper_tables().table(table):
+            order += [r for r in runs if r[0] == row.method]
+            order.append(row)
+    order += [r for r in runs if r not in order]
+    return order
 
 
 def table_ii(results: Results) -> Table:
-    rows = []
-    for method, llm in results.runs():
-        if _kind(method) == "ablation":
-            continue
-        for category in results.categories():
-            jobs = results.select(method, llm, category=category)
-            if jobs:
-                rows.append((method, llm, category, *_rates(jobs), *_paper(method, category, results.paper)))
+    categories = _table_categories(results)
+    rows = [tuple(_paper_wide_row(r, categories) if isinstance(r, PaperRow)
+                  else _our_wide_row(results, *r, categories))
+            for r in _paper_order(results, "table2", ("scale-plan", "baseline", "reference"))]
     return Table(
         "table2",
         "Table II: task completion (TCR), goal-condition recall (GCR) and executability (ER), %",
-        ("Method", "LLM", "Category", "No. tasks", "TCR", "GCR", "ER", "paper TCR", "paper GCR", "paper ER"),
+        _wide_columns(categories),
         tuple(rows),
         _paper_notes(results.paper),
     )
 
 
 def table_iii(results: Results) -> Table:
+    categories = _table_categories(results)
     rows = []
-    for method, llm in results.runs():
-        if _kind(method) not in ("ablation", "scale-plan"):
+    for r in _paper_order(results, "table3", ("ablation", "scale-plan")):
+        if isinstance(r, PaperRow):
+            rows.append((*_paper_wide_row(r, categories), "", ""))
             continue
-        jobs = results.select(method, llm)
-        scored = [j for j in jobs if j.status.scored]
-        rows.append((
-            method, llm, *_rates(jobs),
-            _num(_mean_of(scored, lambda j: j.object_ratio), 3), _num(_mean_of(scored, lambda j: j.action_ratio), 3),
-            *_paper(method, OVERALL, results.paper),
-        ))
+        scored = [j for j in results.select(*r) if j.status.scored]
+        rows.append((*_our_wide_row(results, *r, categories),
+                     _num(_mean_of(scored, lambda j: j.object_ratio), 3),
+                     _num(_mean_of(scored, lambda j: j.action_ratio), 3)))
     return Table(
         "table3",
-        "Table III: ablations (overall), %, with the filtered share of objects and actions",
-        ("Method", "LLM", "No. tasks", "TCR", "GCR", "ER", "|O_fil|/|O|", "|A_fil|/|A|", "paper TCR", "paper GCR",
-         "paper ER"),
+        "Table III: ablations, %, per category, with the filtered share of objects and actions (ours)",
+        (*_wide_columns(categories), "|O_fil|/|O|", "|A_fil|/|A|"),
         tuple(rows),
         ("no-ef, no-ef+jtp: no filtering, so the ratios are 1 (or blank when the pipeline reports none).",
          *_paper_notes(results.paper)),
@@ -181,6 +221,30 @@ def table_iii(results: Results) -> Table:
 
 
 def table_iv(results: Results) -> Table:
+    categories = _table_categories(results)
+    rows = []
+    for r in _paper_order(results, "table4", tuple({_kind(m) for m, _ in results.runs()} | {"baseline"})):
+        if isinstance(r, PaperRow):
+            rows.append((r.paper_name, paper_tables().model,
+                         *(f"{v[0]:g}" if (v := r.get(c)) is not None else "" for c in categories)))
+            continue
+        cells = [r[0], r[1]]
+        for category in categories:
+            jobs = [j for j in results.select(*r, category=category)
+                    if j.status in (JobStatus.RAN, JobStatus.STAGE_FAILED)]
+            cells.append(_num(_mean_of(jobs, lambda j: j.planning_seconds), 3))
+        rows.append(tuple(cells))
+    return Table(
+        "table4",
+        "Table IV: planning time (PT) per task, s (mean): every stage before execution, model and compute",
+        _wide_columns(categories, ("PT (s)",)),
+        tuple(rows),
+        ("jobs that ran (not error or needs-model jobs); the split into model and compute time, model calls, "
+         "tokens and schedules is in table4-detail.", *_paper_notes(results.paper)),
+    )
+
+
+def table_iv_detail(results: Results) -> Table:
     rows = []
     for method, llm in results.runs():
         for category in results.categories():
@@ -200,8 +264,8 @@ def table_iv(results: Results) -> Table:
                 _num(_mean_of(jobs, lambda j: j.repairs), 2),
             ))
     return Table(
-        "table4",
-        "Table IV: planning time per task (s, mean) split into model and compute time, model use, schedules",
+        "table4-detail",
+        "Table IV detail: planning time split into model and compute time, model use, schedules (means)",
         ("Method", "LLM", "Category", "No. tasks", "planning s", "model s", "compute s", "model calls", "tokens",
          "makespan", "robots used", "repairs"),
         tuple(rows),
@@ -269,10 +333,10 @@ def failures_table(results: Results) -> Table:
 
 def _paper_notes(show: bool) -> tuple[str, ...]:
     if not show:
-        return ("paper columns left blank: the paper's numbers are for MAT2-THOR, and these tasks are not from a "
+        return ("the paper's rows are left out: its numbers are for MAT2-THOR, and these tasks are not from a "
                 "mat2-thor task file",)
-    return ("paper columns: published numbers where known (MAT2-THOR with GPT-5.2, not MAT2-THOR-R); sources: "
-            + "; ".join(SOURCES.values()),)
+    return (f"rows marked {paper_tables().model}: the paper's published numbers, in full - {paper_tables().citation}; "
+            "on MAT2-THOR, not MAT2-THOR-R, so a reference, not a like-for-like comparison",)
 
 
 def shows_paper(task_files: Sequence[str] | None) -> bool:
@@ -287,7 +351,7 @@ def shows_paper(task_files: Sequence[str] | None) -> bool:
 def build_tables(jobs: Sequence[JobResult], *, paper: bool = True) -> tuple[Table, ...]:
     """Every table of a report, in order; the clutter table only when more than one level was run."""
     results = Results(tuple(jobs), paper)
-    tables = [table_ii(results), table_iii(results), table_iv(results)]
+    tables = [table_ii(results), table_iii(results), table_iv(results), table_iv_detail(results)]
     if len({j.key.clutter for j in results.jobs}) > 1:
         tables.append(clutter_table(results))
     tables.append(failures_table(results))

@@ -60,13 +60,14 @@ from scaleplan.pddl.model import EQUALITY, ActionSchema, Atom, Domain
 
 @dataclass(frozen=True, order=True)
 class Signature:
-    """A predicate symbol with argument types: ``holding(robot, knife)``."""
+    """A literal's predicate symbol with argument types: ``holding(robot, knife)``, ``¬shut(item)``."""
 
     predicate: str
     types: tuple[str, ...] = ()
+    positive: bool = True
 
     def __str__(self) -> str:
-        return f"{self.predicate}({', '.join(self.types)})"
+        return f"{'' if self.positive else '¬'}{self.predicate}({', '.join(self.types)})"
 
 
 def fluent_predicates(domain: Domain) -> frozenset[str]:
@@ -74,11 +75,42 @@ def fluent_predicates(domain: Domain) -> frozenset[str]:
     return frozenset(a.predicate for act in domain.actions for a in (*act.add_effects, *act.del_effects))
 
 
-def signature(domain: Domain, action: ActionSchema, atom: Atom) -> Signature:
-    """The signature of ``atom`` as it appears in ``action`` (variables typed by the parameters)."""
+def signature(domain: Domain, action: ActionSchema, atom: Atom, positive: bool = True) -> Signature:
+    """The signature of ``atom`` (negated unless ``positive``) as it appears in ``action``.
+
+    Variables are typed by the action's parameters, constants by their declaration.
+    """
     param_types = {p.name: p.type for p in action.parameters}
     const_types = {c.name: c.type for c in domain.constants}
-    return Signature(atom.predicate, tuple(param_types.get(a) or const_types.get(a, "object") for a in atom.args))
+    types = tuple(param_types.get(a) or const_types.get(a, "object") for a in atom.args)
+    return Signature(atom.predicate, types, positive)
+
+
+def effect_signatures(domain: Domain, action: ActionSchema) -> tuple[Signature, ...]:
+    """``EFF(a)``: add effects as positive, delete effects as negative signatures (sorted)."""
+    found = {signature(domain, action, atom) for atom in action.add_effects}
+    found |= {signature(domain, action, atom, positive=False) for atom in action.del_effects}
+    return tuple(sorted(found))
+
+
+def precondition_signatures(domain: Domain, action: ActionSchema) -> tuple[Signature, ...]:
+    """``PRE(a)``: the precondition literals some action can make true, as signatures (sorted).
+
+    A positive literal counts when some action adds its predicate, a negative one when some action
+    deletes it; the rest (static facts, equality, ``(not (sliced ?t))`` when nothing un-slices) can only
+    hold from the initial state.
+    """
+    added = {atom.predicate for act in domain.actions for atom in act.add_effects}
+    deleted = {atom.predicate for act in domain.actions for atom in act.del_effects}
+    return tuple(
+        sorted(
+            {
+                signature(domain, action, lit.atom, lit.positive)
+                for lit in action.preconditions
+                if lit.atom.predicate != EQUALITY and lit.atom.predicate in (added if lit.positive else deleted)
+            }
+        )
+    )
 
 
 def compatible(domain: Domain, a: str, b: str) -> bool:
@@ -89,6 +121,7 @@ def compatible(domain: Domain, a: str, b: str) -> bool:
 def matches(domain: Domain, needed: Signature, produced: Signature) -> bool:
     return (
         needed.predicate == produced.predicate
+        and needed.positive == produced.positive
         and len(needed.types) == len(produced.types)
         and all(compatible(domain, n, p) for n, p in zip(needed.types, produced.types, strict=True))
     )
@@ -128,16 +161,27 @@ class ActionGraph:
         return tuple(sorted({b for a, b in edges if a == action}))
 
     def backward_closure(self, actions: tuple[str, ...]) -> tuple[str, ...]:
-        """The paper's backward DFS: ``actions`` and every action with a path of edges into them (sorted)."""
-        seen: set[str] = set()
-        stack = list(actions)
+        """The paper's backward DFS from ``actions``: every action with a path of edges into them (sorted).
+
+        Strict predecessors are explored before relaxed ones (:meth:`backward_order` gives the visit order).
+        """
+        return tuple(sorted(self.backward_order(actions)))
+
+    def backward_order(self, actions: tuple[str, ...]) -> tuple[str, ...]:
+        """The order the backward DFS first reaches each action: the start actions, then strict, then relaxed."""
+        strict = {n: self.predecessors(n, strict_only=True) for n in self.nodes}
+        relaxed = {n: tuple(sorted({a for a, b in self.relaxed_edges if b == n})) for n in self.nodes}
+        seen: dict[str, None] = {}
+        stack = list(reversed(actions))
         while stack:
             node = stack.pop()
             if node in seen:
                 continue
-            seen.add(node)
-            stack.extend(self.predecessors(node))
-        return tuple(sorted(seen))
+            seen[node] = None
+            # pushed last, popped first: strict predecessors before relaxed ones
+            stack.extend(reversed(relaxed.get(node, ())))
+            stack.extend(reversed(strict.get(node, ())))
+        return tuple(seen)
 
     def to_text(self) -> str:
         lines = [
@@ -191,19 +235,8 @@ def action_graph(domain: Domain) -> ActionGraph:
     """The action graph of ``domain``, built once per (equal) domain."""
     fluents = fluent_predicates(domain)
     actions = sorted(domain.actions, key=lambda a: a.name)
-    pre = tuple(
-        tuple(
-            sorted(
-                {
-                    signature(domain, a, lit.atom)
-                    for lit in a.preconditions
-                    if lit.positive and lit.atom.predicate != EQUALITY and lit.atom.predicate in fluents
-                }
-            )
-        )
-        for a in actions
-    )
-    eff = tuple(tuple(sorted({signature(domain, a, atom) for atom in a.add_effects})) for a in actions)
+    pre = tuple(precondition_signatures(domain, a) for a in actions)
+    eff = tuple(effect_signatures(domain, a) for a in actions)
     names = tuple(a.name for a in actions)
     strict = []
     for i, a1 in enumerate(names):

@@ -42,9 +42,9 @@ from dataclasses import dataclass
 from typing import Protocol
 
 from scaleplan.errors import InputError, UnknownObjectError
-from scaleplan.graph.action_graph import action_graph
+from scaleplan.graph.action_graph import Signature, action_graph, effect_signatures, matches
 from scaleplan.graph.relevance import InitIndex, Relevance, bind
-from scaleplan.pddl.model import ActionSchema, Atom, Domain, Literal, Problem
+from scaleplan.pddl.model import ROOT_TYPE, ActionSchema, Atom, Domain, Literal, Problem
 
 OPEN = "?"
 
@@ -73,9 +73,11 @@ class FilteredProblem:
     kept_actions: tuple[str, ...]
     relevant_objects: tuple[str, ...]
     graph_actions: tuple[str, ...] = ()
-    """The paper's schema-level backward DFS over the action graph from the terminal schemas (for comparison)."""
+    """The paper's schema-level backward DFS over the action graph (:func:`graph_search`)."""
     full_action_count: int = 0
     full_object_count: int = 0
+    mode: str = "relevance"
+    """How it was filtered: ``graph``, ``relevance`` (see :func:`filter_problem`), or ``none``."""
 
     @property
     def object_ratio(self) -> float:
@@ -133,12 +135,46 @@ def goal_from_terminal(domain: Domain, terminal: Iterable[TerminalLike]) -> tupl
     return tuple(sorted(Literal(a) for a in goal))
 
 
+FILTER_MODES = ("graph", "relevance")
+"""``graph``: the paper's search over the action graph; ``relevance``: the ground-atom closure (ours)."""
+
+
+def graph_search(domain: Domain, types: dict[str, str], terminal_schemas: Iterable[str],
+                 goal: Sequence[Literal]) -> tuple[str, ...]:
+    """``A_fil`` of mode ``graph``: the backward DFS over the action graph (sorted).
+
+    It starts from the terminal actions' schemas and, for each goal literal, the schemas whose effect
+    signature can make it true (the goal as one more terminal node: a literal the simulator makes true
+    by itself, like ``(hot bread_1)`` in a running toaster, has no terminal action proposing it).
+    """
+    graph = action_graph(domain)
+    start = dict.fromkeys(sorted(terminal_schemas))
+    schemas = sorted(domain.actions, key=lambda a: a.name)
+    for lit in goal:
+        needed = Signature(lit.atom.predicate, tuple(types.get(a, ROOT_TYPE) for a in lit.atom.args), lit.positive)
+        for schema in schemas:
+            if any(matches(domain, needed, produced) for produced in effect_signatures(domain, schema)):
+                start[schema.name] = None
+    return graph.backward_closure(tuple(start))
+
+
 def filter_problem(
-    domain: Domain, problem: Problem, terminal: Sequence[TerminalLike], goal: Sequence[Literal] | None = None
+    domain: Domain,
+    problem: Problem,
+    terminal: Sequence[TerminalLike],
+    goal: Sequence[Literal] | None = None,
+    *,
+    mode: str = "relevance",
 ) -> FilteredProblem:
     """Keep the actions and objects the terminal actions (and the goal) need.
 
     Goal: ``goal`` if given, else the problem's goal, else :func:`goal_from_terminal`.
+
+    Mode ``graph`` (the paper's): ``A_fil`` is :func:`graph_search`; objects come from the groundings of
+    those schemas that the rules below find, binding parameters through the terminal actions' arguments
+    and the initial state's relations (achievers are taken from ``A_fil`` only, so a schema the graph
+    misses is never used). Mode ``relevance`` (ours): the rules below with every schema of the domain as a
+    possible achiever; ``A_fil`` is the set of schemas of the kept ground actions.
 
     The search keeps *needed atoms* (positive and negative) and *relevant ground actions*:
 
@@ -161,26 +197,30 @@ def filter_problem(
     ``A_fil`` is the set of schemas of the kept ground actions; ``O_fil`` their arguments, the goal's
     objects and the terminal actions' bound arguments.
     """
-    relevance = Relevance(domain, problem)
-    seeds = []
-    for t in terminal:
-        schema = _check_terminal(domain, relevance.types, t)
-        seeds.append((schema, {p.name: a for p, a in zip(schema.parameters, t.args, strict=True) if not is_open(a)}))
+    if mode not in FILTER_MODES:
+        raise InputError(f"unknown filtering mode {mode!r}: choose {' or '.join(FILTER_MODES)}")
+    types = {c.name: c.type for c in domain.constants}
+    types.update({o.name: o.type for o in problem.objects})
+    schemas = [_check_terminal(domain, types, t) for t in terminal]
     goal_literals = tuple(goal) if goal is not None else problem.goal or goal_from_terminal(domain, terminal)
     for lit in goal_literals:
         for arg in lit.atom.args:
-            if arg not in relevance.types:
+            if arg not in types:
                 raise UnknownObjectError(f"goal {lit}: {arg} is not an object of the problem")
+    graph_actions = graph_search(domain, types, (s.name for s in schemas), goal_literals)
+    relevance = Relevance(domain, problem, frozenset(graph_actions) if mode == "graph" else None)
+    seeds = [
+        (schema, {p.name: a for p, a in zip(schema.parameters, t.args, strict=True) if not is_open(a)})
+        for schema, t in zip(schemas, terminal, strict=True)
+    ]
     relevance.close(seeds, goal_literals)
     kept = relevance.reachable()
     objects = {a for _, args in kept for a in args if a not in relevance.constants}
     objects.update(a for lit in goal_literals for a in lit.atom.args if a not in relevance.constants)
     for _, binding in seeds:
         objects.update(v for v in binding.values() if v not in relevance.constants)
-    kept_names = tuple(sorted({name for name, _ in kept}))
-    graph = action_graph(domain)
-    graph_actions = graph.backward_closure(tuple(sorted({s.name for s, _ in seeds})))
-    return _restrict(domain, problem, relevance.index, kept_names, objects, goal_literals, graph_actions)
+    kept_names = graph_actions if mode == "graph" else tuple(sorted({name for name, _ in kept}))
+    return _restrict(domain, problem, relevance.index, kept_names, objects, goal_literals, graph_actions, mode)
 
 
 def _restrict(
@@ -191,6 +231,7 @@ def _restrict(
     objects: set[str],
     goal: tuple[Literal, ...],
     graph_actions: tuple[str, ...],
+    mode: str,
 ) -> FilteredProblem:
     actions = tuple(a for a in domain.actions if a.name in kept)
     used_predicates = {lit.atom.predicate for a in actions for lit in a.preconditions}
@@ -217,4 +258,5 @@ def _restrict(
         graph_actions,
         len(domain.actions),
         len(problem.objects),
+        mode,
     )

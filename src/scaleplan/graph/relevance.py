@@ -86,7 +86,8 @@ class InitIndex:
 class Relevance:
     """The backward closure: relevant ground actions, needed atoms, relevant objects."""
 
-    def __init__(self, domain: Domain, problem: Problem) -> None:
+    def __init__(self, domain: Domain, problem: Problem, schemas: frozenset[str] | None = None) -> None:
+        """``schemas``: the action schemas achievers may come from (default: all of the domain's)."""
         self.domain = domain
         self.init = problem.init
         self.index = InitIndex(problem.init)
@@ -97,6 +98,8 @@ class Relevance:
         self.adders: dict[str, list[tuple[ActionSchema, Atom]]] = defaultdict(list)
         self.deleters: dict[str, list[tuple[ActionSchema, Atom]]] = defaultdict(list)
         for schema in sorted(domain.actions, key=lambda a: a.name):
+            if schemas is not None and schema.name not in schemas:
+                continue
             for atom in schema.add_effects:
                 self.adders[atom.predicate].append((schema, atom))
             for atom in schema.del_effects:

@@ -103,7 +103,7 @@ def parse_domain(text: str, source: str = "<string>") -> Domain:
     from pddl.parser.domain import DomainTransformer
 
     try:
-        tree = _domain_lark().parse(text.lower())
+        tree = _domain_lark().parse(_root_type_stand_in(text.lower(), source))
         parsed = DomainTransformer().transform(tree)
     except RecursionError:
         raise PDDLError(source, "nested too deeply to read") from None
@@ -112,11 +112,39 @@ def parse_domain(text: str, source: str = "<string>") -> Domain:
     return _domain_from_pddl(parsed, source)
 
 
+_TYPES_SECTION = re.compile(r"\(\s*:types\b")
+_ROOT_MENTION = re.compile(r"(?<![\w\-?])object(?![\w\-])")
+_ROOT_STAND_IN = "scaleplan-root-type"  # what the grammar is given for PDDL's root type "object"
+
+
+def _root_type_stand_in(text: str, source: str) -> str:
+    """``text`` with PDDL's root type ``object`` written as a declared stand-in the ``pddl`` grammar accepts.
+
+    ``pddl`` treats ``object`` as a keyword in ``(:types ...)`` (the paper's Fig. 2 declares
+    ``(:types robot object location)``) and rejects ``?o - object`` unless the type is declared. The
+    stand-in is mapped back to ``object`` when the parsed domain is converted. Giving ``object`` a parent
+    is an error.
+    """
+    found = _TYPES_SECTION.search(text)
+    if found is None or not _ROOT_MENTION.search(text):
+        return text
+    end = text.find(")", found.end())
+    if end < 0:
+        return text  # unbalanced: the S-expression reader has already said so
+    section = re.sub(r";[^\n]*", "", text[found.end():end]).split()
+    for i, word in enumerate(section):
+        if word == ROOT_TYPE and i + 1 < len(section) and section[i + 1] == "-":
+            parent = section[i + 2] if i + 2 < len(section) else "?"
+            raise PDDLError(source, f"(:types ...) gives the root type object a parent ({parent}); it has none")
+    declare = "" if ROOT_TYPE in section else f" {_ROOT_STAND_IN}"  # declared last: it has no parent
+    return f"{_ROOT_MENTION.sub(_ROOT_STAND_IN, text[:end])}{declare}{_ROOT_MENTION.sub(_ROOT_STAND_IN, text[end:])}"
+
+
 def _type_of(term: Any, where: str, source: str) -> str:
     tags = sorted(str(t) for t in term.type_tags)
     if len(tags) > 1:
         raise PDDLError(source, f"{where}: (either {' '.join(tags)}) types are not supported; use one type")
-    return tags[0] if tags else ROOT_TYPE
+    return ROOT_TYPE if not tags or tags[0] == _ROOT_STAND_IN else tags[0]
 
 
 def _term(term: Any) -> str:
@@ -195,7 +223,11 @@ def _domain_from_pddl(parsed: Any, source: str) -> Domain:
     if parsed.functions:
         raise PDDLError(source, "numeric fluents (:functions) are not supported")
     types = tuple(
-        sorted((str(t), str(parent) if parent else ROOT_TYPE) for t, parent in parsed.types.items() if t != ROOT_TYPE)
+        sorted(
+            (str(t), str(parent) if parent and str(parent) != _ROOT_STAND_IN else ROOT_TYPE)
+            for t, parent in parsed.types.items()
+            if str(t) not in (ROOT_TYPE, _ROOT_STAND_IN)
+        )
     )
     constants = tuple(
         sorted(TypedName(str(c.name), _type_of(c, f"constant {c.name}", source)) for c in parsed.constants)

@@ -39,8 +39,14 @@ def _conjunction(literals: Iterable[str], indent: str) -> str:
 
 
 def _parameters(parameters: Iterable[TypedName]) -> str:
-    # An untyped parameter is of type object; writing "- object" is refused when object is not declared.
-    return " ".join(str(p) if p.type != ROOT_TYPE else p.name for p in parameters)
+    # A parameter of type object is written bare when no typed parameter follows it (untyped domains need
+    # that); before a typed one it needs "- object", or "?o ?l - location" would make ?o a location.
+    params = list(parameters)
+    words = []
+    for i, p in enumerate(params):
+        typed_later = any(q.type != ROOT_TYPE for q in params[i + 1:])
+        words.append(str(p) if p.type != ROOT_TYPE or typed_later else p.name)
+    return " ".join(words)
 
 
 def _action_to_pddl(action: ActionSchema) -> str:

@@ -91,9 +91,9 @@ def final_goal(entry_goals: Sequence[Literal], action_goals: Sequence[Sequence[L
     return tuple(chosen)
 
 
-def filter_task(domain: Domain, task: GroundedTask) -> FilteredProblem:
-    """The paper's filtering: the actions and objects the terminal actions and the goal need."""
-    return filter_problem(domain, task.hp.problem, task.terminal, task.goal)
+def filter_task(domain: Domain, task: GroundedTask, *, mode: str = "graph") -> FilteredProblem:
+    """The actions and objects the terminal actions and the goal need (``mode``: graph or relevance)."""
+    return filter_problem(domain, task.hp.problem, task.terminal, task.goal, mode=mode)
 
 
 def unfiltered(domain: Domain, task: GroundedTask) -> FilteredProblem:
@@ -101,7 +101,7 @@ def unfiltered(domain: Domain, task: GroundedTask) -> FilteredProblem:
     problem = task.hp.problem
     objects = tuple(o.name for o in problem.objects)
     return FilteredProblem(domain, problem, tuple(a.name for a in domain.actions), objects,
-                           full_action_count=len(domain.actions), full_object_count=len(objects))
+                           full_action_count=len(domain.actions), full_object_count=len(objects), mode="none")
 
 
 def keep_objects(domain: Domain, task: GroundedTask, objects: frozenset[str]) -> FilteredProblem:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass
+from types import MappingProxyType
 
 from scaleplan.pipeline.outcome import Mode
 from scaleplan.robots import Team
@@ -16,11 +17,16 @@ from scaleplan.world.scene import Scene
 
 
 class Filtering(enum.Enum):
-    """How the problem is cut down before decomposition (the paper's ablations)."""
+    """How the problem is cut down before decomposition (the paper's method, ours, and the ablations)."""
 
-    ACTION_GRAPH = "action-graph"  # Scale-Plan: backward search over the action graph
+    GRAPH = "graph"  # Scale-Plan: backward DFS over the action graph (scaleplan.graph.filtering, mode graph)
+    RELEVANCE = "relevance"  # ours: the ground-atom relevance closure (mode relevance)
     NONE = "none"  # no environment filtering (ablation "no-ef")
     MODEL_SHALLOW = "model-shallow"  # the model picks relevant objects itself (ablation "llm-sf")
+
+
+DEFAULT_FILTERING = MappingProxyType({Mode.SCALE_PLAN: Filtering.GRAPH, Mode.VERIFIED: Filtering.RELEVANCE})
+"""Per mode, the filtering used when a request names none (the README's filtering table says why)."""
 
 
 @dataclass(frozen=True)
@@ -45,7 +51,11 @@ class PlanRequest:
     use_cache: bool = True
     llm_timeout: float = 60.0  # seconds per model request
     goals: tuple[GoalEntry, ...] = ()
-    filtering: Filtering = Filtering.ACTION_GRAPH
+    filtering: Filtering | None = None  # None: DEFAULT_FILTERING[mode]
     joint_decompose_allocate: bool = False  # ablation "no-ef+jtp": decomposition and allocation in one call
     planner_timeout: float = 30.0
     max_repairs: int = 5
+
+    @property
+    def filtering_used(self) -> Filtering:
+        return DEFAULT_FILTERING[self.mode] if self.filtering is None else self.filtering

@@ -231,9 +231,10 @@ def _propose(request: PlanRequest, scene: Scene, domain: Domain, model: ChatMode
 
 def _filter(request: PlanRequest, domain: Domain, grounded: GroundedTask, scene: Scene, proposal: Proposal,
             model: ChatModel | None, log: CallLog) -> FilteredProblem | StageFailure:
-    if request.filtering is Filtering.NONE:
+    filtering = request.filtering_used
+    if filtering is Filtering.NONE:
         return unfiltered(domain, grounded)
-    if request.filtering is Filtering.MODEL_SHALLOW:
+    if filtering is Filtering.MODEL_SHALLOW:
         if model is None:
             return StageFailure(Stage.FILTER, "shallow filtering by a model needs a model (--llm openai:MODEL)")
         from scaleplan.pipeline import prompted
@@ -243,7 +244,7 @@ def _filter(request: PlanRequest, domain: Domain, grounded: GroundedTask, scene:
             return chosen
         return keep_objects(domain, grounded, chosen)
     try:
-        return filter_task(domain, grounded)
+        return filter_task(domain, grounded, mode=filtering.value)
     except InputError as exc:
         return StageFailure(Stage.FILTER, str(exc))
 
