@@ -75,7 +75,8 @@ def test_fig2_graph_from_the_cli() -> None:
     done = _cli("graph", "--domain", str(DOMAIN_FILE), "--format", "json")
     assert done.returncode == 0, done.stderr
     data = json.loads(done.stdout)
-    assert data["nodes"] == [{"name": "pick", "pre": [], "eff": ["¬at-obj(object, location)", "holding(robot, object)"]}]
+    eff = ["¬at-obj(object, location)", "holding(robot, object)"]
+    assert data["nodes"] == [{"name": "pick", "pre": [], "eff": eff}]
     assert data["strict_edges"] == [] and data["relaxed_edges"] == []
     done = _cli("graph", "--domain", str(DOMAIN_FILE), "--goal-actions", "pick")
     assert done.returncode == 0, done.stderr

@@ -53,3 +53,31 @@ def test_scale_plan_mode_runs_the_flawed_plan_as_written(fixture: str, inserted:
     assert outcome.failure is None or outcome.failure.stage is not Stage.VALIDATE
     assert outcome.execution is not None and outcome.execution.first_failure is not None
     assert outcome.score is not None and not outcome.score.complete
+
+
+def _stages(artefacts: dict[str, str]) -> list[str]:
+    return [json.loads(line)["stage"] for line in artefacts["calls.jsonl"].splitlines()]
+
+
+@pytest.mark.parametrize(("fixture", "inserted", "on"), CASES)
+def test_scale_plan_asks_the_model_to_integrate_and_verified_merges_itself(fixture: str, inserted: str,
+                                                                          on: str) -> None:
+    plan_request, model = request(fixture, Mode.SCALE_PLAN)
+    _, artefacts = plan_instruction(plan_request, model=model)
+    assert _stages(artefacts) == ["propose", "decompose", "allocate", "integrate"]
+    plan_request, model = request(fixture, Mode.VERIFIED)
+    _, artefacts = plan_instruction(plan_request, model=model)
+    assert "integrate" not in _stages(artefacts)
+
+
+def test_a_model_integration_that_fails_its_checks_falls_back_to_the_deterministic_merge() -> None:
+    fixture = "plunger_cabinet_light.json"
+    script = json.loads((FIXTURES / fixture).read_text())
+    bad = {"schedule": [{"time": 0, "robot": "robot1", "skill": "GoToObject", "args": ["Banana"]}]}
+    script["integrate"] = [bad, bad]  # the answer and its repair round both name an object not in the scene
+    plan_request, _ = request(fixture, Mode.SCALE_PLAN)
+    outcome, artefacts = plan_instruction(plan_request, model=ScriptedModel(script))
+    assert _stages(artefacts).count("integrate") == 2
+    assert any("merged deterministically" in note for note in outcome.notes), outcome.notes
+    assert outcome.timed_plan  # the merged plan still runs (and, as written, fails at the closed cabinet)
+    assert outcome.execution is not None and outcome.execution.first_failure is not None

@@ -3,10 +3,12 @@
 ========================  =====  ===========================================================
 method                    model  what
 ========================  =====  ===========================================================
-``scale-plan``            opt.   the paper's method (offline reasoner without a model)
-``verified``              opt.   ours: Scale-Plan plus validation and repair
-``no-ef``                 opt.   ablation: no environment filtering
-``no-ef+jtp``             opt.   ablation: no filtering, decomposition and allocation in one call
+``scale-plan``            opt.   the paper's method: action-graph filtering (mode ``graph``); with a model the
+                                 model proposes, decomposes, allocates and integrates
+``verified``              opt.   ours: ground-atom relevance filtering, deterministic merge, validation and repair
+``no-ef``                 opt.   ablation: scale-plan without environment filtering
+``no-ef+jtp``             yes    ablation: no filtering, decomposition and allocation in one model call (offline
+                                 there are no model calls to join, so it would only repeat ``no-ef``)
 ``llm-sf``                yes    ablation: the model picks relevant objects (shallow filtering)
 ``offline-fd``            no     reference: the offline reasoner's goals (whatever ``--llm`` says) over the
                                  unfiltered problem, Fast Downward lama
@@ -21,7 +23,7 @@ A method that needs a model and is given ``--llm offline`` is not run: its row s
 they return a schedule, which the method executes in ThorSim and scores here.
 
 >>> sorted(m for m in METHODS if not METHODS[m].needs_model)
-['no-ef', 'no-ef+jtp', 'offline-fd', 'scale-plan', 'verified']
+['no-ef', 'offline-fd', 'scale-plan', 'verified']
 """
 
 from __future__ import annotations
@@ -166,14 +168,17 @@ def _entry(name: str, needs_model: bool, kind: str, description: str, run: Calla
 METHODS: dict[str, Method] = {
     m.name: m
     for m in (
-        _entry("scale-plan", False, "scale-plan", "the paper's method", partial(_pipeline, mode=Mode.SCALE_PLAN)),
-        _entry("verified", False, "scale-plan", "Scale-Plan plus validation and repair",
+        _entry("scale-plan", False, "scale-plan", "the paper's method: action-graph filtering, plans run as written",
+               partial(_pipeline, mode=Mode.SCALE_PLAN)),
+        _entry("verified", False, "scale-plan",
+               "scale-plan with relevance filtering, the deterministic merge, validation and repair",
                partial(_pipeline, mode=Mode.VERIFIED)),
-        _entry("no-ef+jtp", False, "ablation", "no filtering; decomposition and allocation in one call",
+        _entry("no-ef+jtp", True, "ablation",
+               "no-ef with decomposition and allocation in one model call (needs a model: offline it is no-ef)",
                partial(_pipeline, mode=Mode.SCALE_PLAN, filtering=Filtering.NONE, joint=True)),
-        _entry("no-ef", False, "ablation", "no environment filtering",
+        _entry("no-ef", False, "ablation", "scale-plan without filtering: the whole scene goes to every stage",
                partial(_pipeline, mode=Mode.SCALE_PLAN, filtering=Filtering.NONE)),
-        _entry("llm-sf", True, "ablation", "the model filters objects shallowly",
+        _entry("llm-sf", True, "ablation", "scale-plan with the model, not the action graph, choosing the objects",
                partial(_pipeline, mode=Mode.SCALE_PLAN, filtering=Filtering.MODEL_SHALLOW)),
         _entry("offline-fd", False, "reference", "the reasoner's goals, unfiltered problem, Fast Downward",
                partial(_pipeline, mode=Mode.SCALE_PLAN, filtering=Filtering.NONE, planner="fd-lama", offline=True)),

@@ -195,7 +195,7 @@ def table_ii(results: Results) -> Table:
         "Table II: task completion (TCR), goal-condition recall (GCR) and executability (ER), %",
         _wide_columns(categories),
         tuple(rows),
-        _paper_notes(results.paper),
+        (*_differences(results, ("scale-plan", "baseline", "reference")), *_paper_notes(results.paper)),
     )
 
 
@@ -216,7 +216,7 @@ def table_iii(results: Results) -> Table:
         (*_wide_columns(categories), "|O_fil|/|O|", "|A_fil|/|A|"),
         tuple(rows),
         ("no-ef, no-ef+jtp: no filtering, so the ratios are 1 (or blank when the pipeline reports none).",
-         *_paper_notes(results.paper)),
+         *_differences(results, ("ablation", "scale-plan")), *_paper_notes(results.paper)),
     )
 
 
@@ -329,6 +329,12 @@ def failures_table(results: Results) -> Table:
          "allocation: no robot or coalition could do a subtask; execution: the simulator refused a step; "
          "timeout: the job ran out of --job-timeout or a planner out of time; error: an exception inside the job."),
     )
+
+
+def _differences(results: Results, kinds: Sequence[str]) -> tuple[str, ...]:
+    """What each method's rows actually change (the registry's description), so no row silently repeats another."""
+    names = dict.fromkeys(m for m, _ in results.runs() if _kind(m) in kinds and m in METHODS)
+    return tuple(f"{m}: {METHODS[m].description}" for m in names)
 
 
 def _paper_notes(show: bool) -> tuple[str, ...]:

@@ -2,7 +2,7 @@
 
 Examples:
   scaleplan --data-dir /work/shared/data bench --tasks /work/shared/data/benchmarks/mat2-thor-r.jsonl \\
-      --methods scale-plan,verified,no-ef,no-ef+jtp,offline-fd --out runs/mat2r
+      --methods scale-plan,verified,no-ef,offline-fd --out runs/mat2r
   scaleplan bench --tasks tasks.jsonl --methods all --llm openai:gpt-4o-mini --base-url http://localhost:8000/v1
   scaleplan bench --tasks tasks.jsonl --methods scale-plan,no-ef --clutter 0,100,1000 --out runs/clutter
 

@@ -30,6 +30,7 @@ from scaleplan.pipeline.outcome import Subtask, SubtaskPlan, TimedAction
 from scaleplan.pipeline.subplans import State, apply_all
 from scaleplan.planners.grounding import GroundAction
 from scaleplan.schedule import Schedule, Step
+from scaleplan.task import TerminalAction
 
 # (subtask, its robots (scene names), the state so far) -> its actions, or a reason it has none.
 Producer = Callable[[Subtask, tuple[str, ...], State], "tuple[GroundAction, ...] | str"]
@@ -110,6 +111,26 @@ def grounded_steps(hp: HouseholdProblem, domain: Domain, plan: SubtaskPlan, robo
         actions.append(action)
         state = apply_all(domain, state, [action])
     return tuple(actions)
+
+
+def ground_schedule(hp: HouseholdProblem, domain: Domain, calls: Sequence[tuple[int, str, TerminalAction]],
+                    plans: Sequence[SubtaskPlan], state: State) -> tuple[TimedAction, ...] | str:
+    """A model's merged schedule (time, robot, skill call) as timed ground actions, read against the state
+    the calls before it leave (in time order), or why it cannot be read. Each action is labelled with the
+    first subtask given to its robot that has a step of the same skill."""
+    timed: list[TimedAction] = []
+    for time, robot, call in sorted(calls, key=lambda c: (c[0], c[1])):
+        try:
+            action = household.to_ground_action(hp, Step(0, robot, call.skill, call.args), state)
+        except InputError as exc:
+            return f"step {call} at time {time} cannot be read: {exc}"
+        if any(a.startswith("?") for a in action.args):
+            return f"step {call} at time {time} leaves {household.render(hp, action)} underdetermined"
+        label = next((p.subtask for p in plans if robot in p.robots and any(s.skill == call.skill for s in p.steps)),
+                     next((p.subtask for p in plans if robot in p.robots), ""))
+        timed.append(TimedAction(time, action, label))
+        state = apply_all(domain, state, [action])
+    return tuple(timed)
 
 
 def to_schedule(hp: HouseholdProblem, timed: Sequence[TimedAction]) -> Schedule:

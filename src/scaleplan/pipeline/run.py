@@ -28,7 +28,7 @@ from scaleplan.pddl.write import domain_to_pddl, problem_to_pddl
 from scaleplan.pipeline import translate
 from scaleplan.pipeline.allocate import AllocationTask, Option, allocate
 from scaleplan.pipeline.decompose import decompose_offline
-from scaleplan.pipeline.integrate import grounded_steps, integrate, to_schedule
+from scaleplan.pipeline.integrate import ground_schedule, grounded_steps, integrate, to_schedule
 from scaleplan.pipeline.outcome import (
     Mode,
     PlanOutcome,
@@ -37,6 +37,7 @@ from scaleplan.pipeline.outcome import (
     StageFailure,
     Subtask,
     SubtaskPlan,
+    TimedAction,
 )
 from scaleplan.pipeline.propose import propose_offline
 from scaleplan.pipeline.relevance import GroundedTask, filter_task, ground_proposal, keep_objects, unfiltered
@@ -149,15 +150,16 @@ def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
                 _calls(artefacts, log)
         choices = {s.id: options[s.id].options() for s in subtasks}
         produce = _planner_producer(filtered, grounded, request)
+        model_plans: tuple[SubtaskPlan, ...] | None = None
     else:
         assert model is not None
         made = run.timed(Stage.DECOMPOSE, lambda: _model_subtasks(request, model, log, proposal, filtered, grounded,
                                                                    team))
         if isinstance(made, StageFailure):
             return run.fail(made.stage, made.message), _calls(artefacts, log)
-        subtasks, plans = made
+        subtasks, model_plans = made
         run.update(subtasks=subtasks)
-        by_id = {p.subtask: p for p in plans}
+        by_id = {p.subtask: p for p in model_plans}
         choices = {s.id: (Option(by_id[s.id].robots, len(by_id[s.id].steps)),) for s in subtasks
                    if s.id in by_id and by_id[s.id].robots}
         produce = _model_producer(filtered, grounded, by_id)
@@ -168,12 +170,23 @@ def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
         return run.fail(Stage.ALLOCATE, str(exc)), _calls(artefacts, log)
     run.update(allocation=allocation)
 
-    # integrate
-    integration = run.timed(Stage.INTEGRATE, lambda: integrate(filtered.domain, hp, subtasks, allocation,
-                                                               filtered.problem.init, produce))
-    if integration.failures and (offline or request.mode is Mode.SCALE_PLAN):
-        return run.fail(Stage.INTEGRATE, "; ".join(integration.failures)), _calls(artefacts, log)
-    timed_plan = integration.timed
+    # integrate: with a model, scale-plan asks it (the paper's combiner); the deterministic merge is verified's
+    # choice, and the fallback when the model's schedule fails its checks
+    merged: tuple[TimedAction, ...] | StageFailure | None = None
+    if model_plans is not None and request.mode is Mode.SCALE_PLAN:
+        merged = run.timed(Stage.INTEGRATE, lambda: _model_integrate(model, log, subtasks, model_plans, team,
+                                                                     grounded, filtered))
+        if isinstance(merged, StageFailure):
+            run.update(notes=(*run.outcome.notes, f"the model's integration was not usable ({merged.message}); "
+                              "the subtask plans were merged deterministically"))
+    if isinstance(merged, tuple):
+        timed_plan = merged
+    else:
+        integration = run.timed(Stage.INTEGRATE, lambda: integrate(filtered.domain, hp, subtasks, allocation,
+                                                                   filtered.problem.init, produce))
+        if integration.failures and (offline or request.mode is Mode.SCALE_PLAN):
+            return run.fail(Stage.INTEGRATE, "; ".join(integration.failures)), _calls(artefacts, log)
+        timed_plan = integration.timed
 
     # validate, repair
     if request.mode is Mode.VERIFIED:
@@ -265,6 +278,19 @@ def _model_subtasks(request: PlanRequest, model: ChatModel, log: CallLog, propos
     if isinstance(allocated, StageFailure):
         return allocated
     return subtasks, allocated
+
+
+def _model_integrate(model: ChatModel | None, log: CallLog, subtasks: tuple[Subtask, ...],
+                     plans: tuple[SubtaskPlan, ...], team: Team, grounded: GroundedTask, filtered: FilteredProblem
+                     ) -> tuple[TimedAction, ...] | StageFailure:
+    from scaleplan.pipeline import prompted
+
+    assert model is not None
+    calls = prompted.integrate(model, log, subtasks, plans, team, grounded.hp)
+    if isinstance(calls, StageFailure):
+        return calls
+    timed = ground_schedule(grounded.hp, filtered.domain, calls, plans, filtered.problem.init)
+    return StageFailure(Stage.INTEGRATE, timed) if isinstance(timed, str) else timed
 
 
 def _planner_producer(filtered: FilteredProblem, grounded: GroundedTask, request: PlanRequest
