@@ -2,14 +2,21 @@
 
 ================================  ==========================================================================
 ``run_llm_as_planner``            the model maps the instruction straight to a time-indexed multi-robot
-                                  schedule over the full scene (``llm_as_planner`` template)
-``run_llm_p``                     LLM+P: the model writes the PDDL goal over the full scene
-                                  (``pddl_goal``); Fast Downward ``lama-first`` solves the full problem
+                                  schedule over the full scene, given the PDDL domain
+                                  (``llm_as_planner`` v2)
+``run_llm_p``                     LLM+P: the model writes the **whole** PDDL problem (objects, initial state,
+                                  goal) from the instruction, the domain and a text description of the
+                                  scene (``pddl_problem``); Fast Downward ``lama-first`` solves it with the
+                                  domain. A problem that does not parse, names objects the scene lacks or
+                                  has no plan is this baseline's failure, recorded with its cause
+``run_llm_p_goal``                ours, an extra: the model writes only the goal (``pddl_goal``) and the
+                                  true scene is filled in (method ``llm+p-goal``)
 ``run_lamma_p_pddl``              LaMMA-P: the model decomposes and allocates over the full scene
                                   (``decompose``, ``allocate``), writes each subtask's PDDL goal
-                                  (``subtask_goal``); Fast Downward ``astar(lmcut())`` plans each subtask for
-                                  its robots from the state the earlier sub-plans reach; the sub-plans are
-                                  combined one after another and executed as they are
+                                  (``subtask_goal``); Fast Downward ``seq-opt-lmcut`` (``astar(lmcut())``,
+                                  with the time limit) plans each subtask for its robots from the state the
+                                  earlier sub-plans reach; the model combines the sub-plans into one
+                                  parallel schedule (``combine_plans``, LaMMA-P's combiner), executed as is
 ``run_lamma_p_corrected``         the same, plus one model pass that corrects the combined plan
                                   (``correct_plan``)
 ================================  ==========================================================================
@@ -21,33 +28,37 @@ a schedule of skill steps with scene object ids (``household.to_steps``), or the
 executes the schedule in ThorSim and scores it.
 
 Where a failure is recorded: a schedule answer that stays wrong (``llm_as_planner``,
-``correct_plan``) is ``Stage.INTEGRATE``; the llm+p goal ``Stage.PROPOSE``; LaMMA-P's
+``combine_plans``, ``correct_plan``) is ``Stage.INTEGRATE``; the llm+p problem or goal ``Stage.PROPOSE``; LaMMA-P's
 decomposition and subtask goals ``Stage.DECOMPOSE``, its allocation ``Stage.ALLOCATE``;
 a goal Fast Downward finds no plan for (unsolvable, timeout, planner error) ``Stage.PLAN``.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 from scaleplan.domains import load_domain
 from scaleplan.domains.household import HouseholdProblem, problem_from_scene, to_ground_action, to_steps
-from scaleplan.errors import InputError
+from scaleplan.errors import InputError, PDDLError
 from scaleplan.llm import CallLog, ChatModel, ask
-from scaleplan.pddl.model import Domain, Literal
+from scaleplan.pddl.model import Domain, Literal, Problem
+from scaleplan.pddl.parse import parse_problem
+from scaleplan.pddl.write import domain_to_pddl
 from scaleplan.pipeline.allocate import AllocationTask, dependency_order
-from scaleplan.pipeline.outcome import Proposal, Stage, StageFailure, Subtask
+from scaleplan.pipeline.outcome import Proposal, Stage, StageFailure, Subtask, SubtaskPlan
 from scaleplan.pipeline.prompted.allocate import allocate
 from scaleplan.pipeline.prompted.checks import ObjectIndex, robot_pddl
 from scaleplan.pipeline.prompted.decompose import decompose
-from scaleplan.pipeline.prompted.integrate import CheckedCall, timed_steps
+from scaleplan.pipeline.prompted.integrate import CheckedCall, coverage_errors, timed_steps
 from scaleplan.pipeline.prompted.pddl_goal import ask_goal
 from scaleplan.pipeline.prompted.render import (
     goal_predicates_text,
     objects_text,
     skills_of,
     skills_text,
+    subtasks_text,
     team_text,
     unfiltered,
 )
@@ -57,6 +68,7 @@ from scaleplan.planners.grounding import GroundAction
 from scaleplan.planners.registry import PLANNERS
 from scaleplan.robots import Team
 from scaleplan.schedule import Schedule, Step
+from scaleplan.task import TerminalAction
 from scaleplan.world.scene import Scene
 
 LLM_P_PLANNER = "fd-lama"
@@ -175,16 +187,60 @@ def run_llm_as_planner(task_instruction: str, scene: Scene, team: Team, model: C
                        planner_timeout: float = 30.0) -> BaselinePlan:
     """The model writes the multi-robot schedule directly (no planner; ``planner_timeout`` is unused)."""
     run = _Run("llm-as-planner", task_instruction, scene, team, log)
-    values = {"instruction": task_instruction, "skills": _skills(run), "objects": run.objects(),
-              "team": team_text(team)}
+    values = {"instruction": task_instruction, "domain": domain_to_pddl(run.domain), "skills": _skills(run),
+              "objects": run.objects(), "team": team_text(team)}
     made = _ask_schedule(run, model, "llm_as_planner", values, Stage.INTEGRATE)
     return run.failed(made.stage, made.message) if isinstance(made, StageFailure) else run.done(made)
 
 
+def problem_errors(text: str, domain: Domain, hp: HouseholdProblem) -> tuple[list[str], Problem | None]:
+    """(errors, problem): the model's PDDL problem parsed against the domain, over objects of the scene."""
+    try:
+        problem = parse_problem(text, domain, "the model's problem")
+    except PDDLError as exc:
+        return [str(exc)], None
+    unknown = sorted(o.name for o in problem.objects if o.name not in hp.object_ids and o.name not in
+                     {n.name for n in hp.problem.objects})
+    errors = [f"the problem declares objects the scene does not have: {', '.join(unknown[:10])}"] if unknown else []
+    if not problem.goal:
+        errors.append("the problem has no goal")
+    return errors, problem
+
+
 def run_llm_p(task_instruction: str, scene: Scene, team: Team, model: ChatModel, log: CallLog, *,
               planner_timeout: float = 30.0) -> BaselinePlan:
-    """LLM+P: a model-written goal over the full problem, solved by Fast Downward lama-first."""
+    """LLM+P: the model writes the whole PDDL problem from a text description of the scene; Fast Downward solves it."""
     run = _Run("llm+p", task_instruction, scene, team, log)
+    values = {"instruction": task_instruction, "domain": domain_to_pddl(run.domain), "scene": run.objects(),
+              "team": team_text(team)}
+    request = load_template("pddl_problem").request(values, max_tokens=16384)
+    result = ask(model, request, lambda a: problem_errors(str(a["problem"]), run.domain, run.hp)[0],
+                 stage=Stage.PROPOSE.value, log=log)
+    if not result.ok:
+        return run.failed(Stage.PROPOSE, f"the model's PDDL problem is not usable: {result.message()}")
+    problem = problem_errors(str(result.value["problem"]), run.domain, run.hp)[1]
+    assert problem is not None
+    return _solve_model_problem(run, problem, planner_timeout)
+
+
+def _solve_model_problem(run: _Run, problem: Problem, planner_timeout: float) -> BaselinePlan:
+    solved = PLANNERS[LLM_P_PLANNER].solve(run.domain, problem, timeout=planner_timeout)
+    run.planner_seconds += solved.seconds
+    if not solved.solved:
+        return run.failed(Stage.PLAN, f"{LLM_P_PLANNER} found no plan for the model's problem: "
+                                      f"{solved.status.value}: {solved.message}", problem.goal)
+    try:
+        schedule = schedule_of_plan(run.hp, solved.plan)
+    except InputError as exc:
+        return run.failed(Stage.PLAN, f"the plan of the model's problem is not a plan of the scene: {exc}",
+                          problem.goal)
+    return run.done(schedule, solved.plan, problem.goal)
+
+
+def run_llm_p_goal(task_instruction: str, scene: Scene, team: Team, model: ChatModel, log: CallLog, *,
+                   planner_timeout: float = 30.0) -> BaselinePlan:
+    """Ours, an extra beside LLM+P: a model-written goal over the true full problem, Fast Downward lama-first."""
+    run = _Run("llm+p-goal", task_instruction, scene, team, log)
     values = {"instruction": task_instruction, "predicates": goal_predicates_text(), "objects": run.objects()}
     request = load_template("pddl_goal").request(values)
     goal, message = ask_goal(model, log, request, run.domain, run.hp.problem, Stage.PROPOSE.value)
@@ -192,17 +248,25 @@ def run_llm_p(task_instruction: str, scene: Scene, team: Team, model: ChatModel,
         return run.failed(Stage.PROPOSE, message)
     problem = type(run.hp.problem)(run.hp.problem.name, run.hp.problem.domain_name, run.hp.problem.objects,
                                    run.hp.problem.init, goal)
-    result = PLANNERS[LLM_P_PLANNER].solve(run.domain, problem, timeout=planner_timeout)
-    run.planner_seconds += result.seconds
-    if not result.solved:
-        return run.failed(Stage.PLAN, f"{LLM_P_PLANNER} found no plan for the model's goal: {result.status.value}: "
-                                      f"{result.message}", goal)
-    return run.done(schedule_of_plan(run.hp, result.plan), result.plan, goal)
+    return _solve_model_problem(run, problem, planner_timeout)
+
+
+@dataclass(frozen=True)
+class SubPlans:
+    """LaMMA-P's planner output: the subtasks, each one's robots and sub-plan, and the goals written."""
+
+    subtasks: tuple[Subtask, ...]
+    plans: tuple[tuple[str, tuple[str, ...], tuple[GroundAction, ...]], ...]  # (subtask id, robots, sub-plan)
+    goal: tuple[Literal, ...]
+
+    @property
+    def sequential(self) -> tuple[GroundAction, ...]:
+        return tuple(a for _, _, plan in self.plans for a in plan)
 
 
 def _lamma_p_plan(run: _Run, task_instruction: str, model: ChatModel,
-                  planner_timeout: float) -> tuple[tuple[GroundAction, ...], tuple[Literal, ...]] | StageFailure:
-    """LaMMA-P up to the combined plan: decompose, allocate, a goal per subtask, Fast Downward per subtask."""
+                  planner_timeout: float) -> SubPlans | StageFailure:
+    """LaMMA-P up to the sub-plans: decompose, allocate, a goal per subtask, Fast Downward per subtask."""
     full = unfiltered(run.domain, run.hp)
     made = decompose(model, run.log, task_instruction, Proposal((), ()), full, run.hp, require_steps=False)
     if isinstance(made, StageFailure):
@@ -216,7 +280,7 @@ def _lamma_p_plan(run: _Run, task_instruction: str, model: ChatModel,
     order = dependency_order(tuple(AllocationTask(s.id, s.depends_on) for s in subtasks))
     all_robots = [robot_pddl(run.hp, r.name) for r in run.team]
     state: State = run.hp.problem.init
-    combined: list[GroundAction] = []
+    subplans: list[tuple[str, tuple[str, ...], tuple[GroundAction, ...]]] = []
     goals: list[Literal] = []
     for item in order:
         subtask = by_id[item.id]
@@ -234,6 +298,7 @@ def _lamma_p_plan(run: _Run, task_instruction: str, model: ChatModel,
             return StageFailure(Stage.DECOMPOSE, f"subtask {subtask.id}: {message}")
         goals.extend(goal)
         if holds(state, goal):
+            subplans.append((subtask.id, tuple(robots), ()))
             continue
         result = solve_subtask(run.domain, run.hp.problem, state, [robot_pddl(run.hp, r) for r in robots],
                                all_robots, goal, planner=LAMMA_P_PLANNER, timeout=planner_timeout)
@@ -243,19 +308,51 @@ def _lamma_p_plan(run: _Run, task_instruction: str, model: ChatModel,
                                             f"model's goal: {result.status.value}: {result.message}")
         for action in result.plan:
             state = apply(run.domain, state, action)
-        combined.extend(result.plan)
-    return tuple(combined), tuple(dict.fromkeys(goals))
+        subplans.append((subtask.id, tuple(robots), tuple(result.plan)))
+    return SubPlans(tuple(subtasks), tuple(subplans), tuple(dict.fromkeys(goals)))
+
+
+def _skill_plans(run: _Run, made: SubPlans) -> tuple[SubtaskPlan, ...]:
+    """Each sub-plan at the skill level with PDDL object names (what the combiner is shown and checked against)."""
+    plans = []
+    for subtask_id, robots, plan in made.plans:
+        calls = [TerminalAction(step.skill, tuple(run.hp.pddl_names.get(a, a) for a in step.args))
+                 for action in plan for step in to_steps(run.hp, action, 0)[:1]]
+        plans.append(SubtaskPlan(subtask_id, robots, tuple(calls)))
+    return tuple(plans)
+
+
+def _combine(run: _Run, task_instruction: str, model: ChatModel, made: SubPlans) -> Schedule | StageFailure:
+    """LaMMA-P's combiner: the model merges the sub-plans into one parallel schedule, checked like integrate."""
+    plans = _skill_plans(run, made)
+    index = ObjectIndex(run.hp, what=f"scene {run.scene.name}")
+    allowed = frozenset(r for p in plans for r in p.robots) or None
+    values = {"instruction": task_instruction, "subplans": subtasks_text(made.subtasks, plans),
+              "team": team_text(run.team)}
+    request = load_template("combine_plans").request(values, max_tokens=4096)
+
+    def check(answer: Mapping[str, Any]) -> list[str]:
+        errors, calls = timed_steps(answer["schedule"], run.team, run.hp, index, allowed)
+        return errors or coverage_errors(made.subtasks, plans, calls, run.hp)
+
+    result = ask(model, request, check, stage=Stage.INTEGRATE.value, log=run.log)
+    if not result.ok:
+        return StageFailure(Stage.INTEGRATE, f"the combiner: {result.message()}")
+    calls = timed_steps(result.value["schedule"], run.team, run.hp, index, allowed)[1]
+    return schedule_of_calls(run.hp, run.domain, calls)
 
 
 def run_lamma_p_pddl(task_instruction: str, scene: Scene, team: Team, model: ChatModel, log: CallLog, *,
                      planner_timeout: float = 30.0) -> BaselinePlan:
-    """LaMMA-P: sub-plans by Fast Downward per model-written subtask goal, combined sequentially, as is."""
+    """LaMMA-P: sub-plans by Fast Downward per model-written subtask goal, combined by the model, as is."""
     run = _Run("lamma-p-pddl", task_instruction, scene, team, log)
     made = _lamma_p_plan(run, task_instruction, model, planner_timeout)
     if isinstance(made, StageFailure):
         return run.failed(made.stage, made.message)
-    plan, goal = made
-    return run.done(schedule_of_plan(run.hp, plan), plan, goal)
+    combined = _combine(run, task_instruction, model, made)
+    if isinstance(combined, StageFailure):
+        return run.failed(combined.stage, combined.message, made.goal)
+    return run.done(combined, made.sequential, made.goal)
 
 
 def plan_text(hp: HouseholdProblem, schedule: Schedule) -> str:
@@ -272,13 +369,15 @@ def run_lamma_p_corrected(task_instruction: str, scene: Scene, team: Team, model
     made = _lamma_p_plan(run, task_instruction, model, planner_timeout)
     if isinstance(made, StageFailure):
         return run.failed(made.stage, made.message)
-    plan, goal = made
-    values = {"instruction": task_instruction, "plan": plan_text(run.hp, schedule_of_plan(run.hp, plan)),
+    combined = _combine(run, task_instruction, model, made)
+    if isinstance(combined, StageFailure):
+        return run.failed(combined.stage, combined.message, made.goal)
+    values = {"instruction": task_instruction, "plan": plan_text(run.hp, combined),
               "skills": _skills(run), "objects": run.objects(), "team": team_text(team)}
     corrected = _ask_schedule(run, model, "correct_plan", values, Stage.INTEGRATE)
     if isinstance(corrected, StageFailure):
-        return run.failed(corrected.stage, corrected.message, goal)
-    return run.done(corrected, plan, goal)
+        return run.failed(corrected.stage, corrected.message, made.goal)
+    return run.done(corrected, made.sequential, made.goal)
 
 
 Baseline = Callable[..., BaselinePlan]
@@ -287,9 +386,11 @@ Baseline = Callable[..., BaselinePlan]
 BASELINES: dict[str, Baseline] = {
     "llm-as-planner": run_llm_as_planner,
     "llm+p": run_llm_p,
+    "llm+p-goal": run_llm_p_goal,
     "lamma-p-pddl": run_lamma_p_pddl,
     "lamma-p-corrected": run_lamma_p_corrected,
 }
 
-__all__ = ["BASELINES", "BaselinePlan", "plan_text", "run_lamma_p_corrected",
-           "run_lamma_p_pddl", "run_llm_as_planner", "run_llm_p", "schedule_of_calls", "schedule_of_plan"]
+__all__ = ["BASELINES", "BaselinePlan", "plan_text", "problem_errors", "run_lamma_p_corrected",
+           "run_lamma_p_pddl", "run_llm_as_planner", "run_llm_p", "run_llm_p_goal", "schedule_of_calls",
+           "schedule_of_plan"]

@@ -13,8 +13,11 @@ method                    model  what
 ``offline-fd``            no     reference: the offline reasoner's goals (whatever ``--llm`` says) over the
                                  unfiltered problem, Fast Downward lama
 ``llm-as-planner``        yes    baseline: the model writes multi-robot action sequences
-``llm+p``                 yes    baseline: model-written PDDL problem over the full scene, Fast Downward
-``lamma-p-pddl``          yes    baseline: LaMMA-P, sub-plans combined and executed as is
+``llm+p``                 yes    baseline: LLM+P, the model writes the whole PDDL problem from a text
+                                 description of the scene, Fast Downward solves it
+``llm+p-goal``            yes    ours, an extra: the model writes only the goal, the true scene fills the problem
+``lamma-p-pddl``          yes    baseline: LaMMA-P, Fast Downward sub-plans combined in parallel by the model,
+                                 executed as is
 ``lamma-p-corrected``     yes    baseline: LaMMA-P plus a model pass that corrects the plan
 ========================  =====  ===========================================================
 
@@ -182,11 +185,16 @@ METHODS: dict[str, Method] = {
                partial(_pipeline, mode=Mode.SCALE_PLAN, filtering=Filtering.MODEL_SHALLOW)),
         _entry("offline-fd", False, "reference", "the reasoner's goals, unfiltered problem, Fast Downward",
                partial(_pipeline, mode=Mode.SCALE_PLAN, filtering=Filtering.NONE, planner="fd-lama", offline=True)),
-        _entry("llm-as-planner", True, "baseline", "the model writes action sequences",
+        _entry("llm-as-planner", True, "baseline", "the model writes the schedule, given the domain",
                partial(_baseline, name="llm-as-planner")),
-        _entry("llm+p", True, "baseline", "model-written PDDL problem, Fast Downward",
+        _entry("llm+p", True, "baseline",
+               "LLM+P: the model writes the whole PDDL problem from the domain and a text scene; Fast Downward",
                partial(_baseline, name="llm+p")),
-        _entry("lamma-p-pddl", True, "baseline", "LaMMA-P, sub-plans executed as is",
+        _entry("llm+p-goal", True, "baseline",
+               "ours: LLM+P with only the goal model-written and the true scene filled in",
+               partial(_baseline, name="llm+p-goal")),
+        _entry("lamma-p-pddl", True, "baseline",
+               "LaMMA-P: decompose, allocate, a goal per subtask, FD seq-opt-lmcut, the model combines in parallel",
                partial(_baseline, name="lamma-p-pddl")),
         _entry("lamma-p-corrected", True, "baseline", "LaMMA-P plus a correcting model pass",
                partial(_baseline, name="lamma-p-corrected")),
