@@ -20,6 +20,7 @@ from scaleplan.domains.household import problem_from_scene, with_goal
 from scaleplan.graph.filtering import filter_problem
 from scaleplan.llm import CallLog, ModelRequest
 from scaleplan.llm.scripted import ScriptedModel
+from scaleplan.pddl.model import Problem
 from scaleplan.pddl.write import problem_to_pddl
 from scaleplan.pipeline.outcome import Stage
 from scaleplan.pipeline.prompted.pddl_goal import read_literal
@@ -71,11 +72,17 @@ TASKS: dict[str, dict[str, Any]] = {
 }
 
 
-def model_problem(scene_name: str) -> str:
-    """What a model that gets it right writes for LLM+P: the scene's relevant objects, their facts, the goal."""
+def model_problem(scene_name: str, goal_text: list[str] | None = None, robots: list[str] | None = None) -> str:
+    """What a model that gets it right writes for LLM+P (or one LaMMA-P subtask, only its robots): the scene's
+    relevant objects, their facts, the goal."""
     hp = problem_from_scene(load_scene(scene_name), DEFAULT_TEAM)
-    goal = tuple(read_literal(g) for g in TASKS[scene_name]["goal"])
-    return problem_to_pddl(filter_problem(load_domain("household"), hp.problem, [], goal, mode="relevance").problem)
+    goal = tuple(read_literal(g) for g in (goal_text or TASKS[scene_name]["goal"]))
+    problem = filter_problem(load_domain("household"), hp.problem, [], goal, mode="relevance").problem
+    if robots is not None:
+        dropped = {o.name for o in problem.objects if o.type == "robot" and o.name not in robots}
+        problem = Problem(problem.name, problem.domain_name, tuple(o for o in problem.objects if o.name not in dropped),
+                          frozenset(a for a in problem.init if not dropped & set(a.args)), problem.goal)
+    return problem_to_pddl(problem)
 
 
 def combiner(request: ModelRequest) -> dict[str, Any]:
@@ -107,7 +114,8 @@ def script(method: str, task: dict[str, Any]) -> dict[str, list[Any]]:
     lamma = {
         "decompose": [{"subtasks": task["subtasks"]}],
         "allocate": [{"allocations": task["allocations"]}],
-        "subtask_goal": [{"goal": g} for g in task["subtask_goals"]],
+        "subtask_problem": [{"problem": model_problem(task["scene"], g, a["robots"])}
+                            for g, a in zip(task["subtask_goals"], task["allocations"], strict=True)],
     }
     if method == "lamma-p-corrected":
         lamma["correct_plan"] = [task["schedule"]]
@@ -220,8 +228,9 @@ def test_lamma_p_plans_each_subtask_with_its_robots_and_combines_them_in_paralle
     # the model's combiner runs the two independent sub-plans side by side
     times = {s.robot: [x.time for x in plan.schedule.steps if x.robot == s.robot] for s in plan.schedule.steps}
     assert min(times["robot2"]) == min(times["robot3"]) == 0
-    assert [r.schema_name for r in log.records] == ["decompose", "allocate", "subtask_goal", "subtask_goal",
+    assert [r.schema_name for r in log.records] == ["decompose", "allocate", "subtask_problem", "subtask_problem",
                                                    "combine_plans"]
+    assert "(:action pickupobject" in log.records[2].messages[-1].content  # each subtask's problem from the domain
 
 
 def test_a_combiner_that_drops_a_step_is_a_stage_failure() -> None:
@@ -274,10 +283,11 @@ def test_llm_p_goal_without_a_plan_is_a_planning_failure() -> None:
     assert [str(g) for g in plan.goal] == ["(in fridge_1 apple_1)"]
 
 
-def test_lamma_p_goal_missing_a_robot_skill_is_a_planning_failure() -> None:
-    """robot3 cannot slice: the subtask's goal has no plan for it."""
+def test_lamma_p_problem_without_a_plan_is_a_planning_failure() -> None:
+    """The model's problem for s1 gives robot3 a goal nothing in it can reach (no knife, no slicing skill)."""
     answers = script("lamma-p-pddl", TASKS["kitchen"])
-    answers["subtask_goal"] = [{"goal": ["(sliced lettuce_1)"]}, {"goal": ["(in apple_1 fridge_1)"]}]
+    answers["subtask_problem"][0] = {"problem": model_problem("kitchen", ["(in apple_1 fridge_1)"], ["robot3"])
+                                     .replace("(in apple_1 fridge_1)))", "(sliced apple_1)))")}
     plan, _ = run("lamma-p-pddl", "kitchen", answers)
     assert plan.failure is not None and plan.failure.stage is Stage.PLAN
     assert "subtask s1" in plan.failure.message

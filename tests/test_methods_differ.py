@@ -37,8 +37,8 @@ CALLS: dict[str, list[str]] = {
     "llm-as-planner": ["llm_as_planner"],
     "llm+p": ["pddl_problem"],
     "llm+p-goal": ["pddl_goal"],
-    "lamma-p-pddl": ["decompose", "allocate", "subtask_goal", "combine_plans"],
-    "lamma-p-corrected": ["decompose", "allocate", "subtask_goal", "combine_plans", "correct_plan"],
+    "lamma-p-pddl": ["decompose", "allocate", "subtask_problem", "combine_plans"],
+    "lamma-p-corrected": ["decompose", "allocate", "subtask_problem", "combine_plans", "correct_plan"],
 }
 
 

@@ -12,6 +12,7 @@ import pytest
 
 from prompted_cases import INSTRUCTION, TEAM, allocated, decomposed, good, kitchen_world
 from scaleplan.llm import validate
+from scaleplan.pddl.write import domain_to_pddl
 from scaleplan.pipeline.outcome import Proposal
 from scaleplan.pipeline.prompted import templates
 from scaleplan.pipeline.prompted.allocate import allocate_values
@@ -45,11 +46,15 @@ ANSWERS: dict[str, tuple[Any, Any]] = {
     "llm_as_planner": (SCHEDULE, {"schedule": [{"time": 0, "robot": "robot1", "skill": "GoToObject"}]}),
     "correct_plan": (SCHEDULE, {"schedule": []}),
     "pddl_goal": (GOAL, {"goal": []}),
-    "subtask_goal": (GOAL, {"goal": [{"predicate": "in", "args": ["apple_1", "fridge_1"]}]}),
+    "pddl_problem": ({"problem": "(define (problem p) (:domain household) (:objects) (:init) (:goal (and)))"},
+                     {"problem": ["(define (problem p))"]}),
+    "subtask_problem": ({"problem": "(define (problem s1) (:domain household) (:objects) (:init) (:goal (and)))"},
+                        {"goal": ["(in apple_1 fridge_1)"]}),
+    "combine_plans": (SCHEDULE, {"schedule": [{"time": 0, "robot": "robot1", "skill": "GoToObject", "args": []}]}),
 }
 
 
-def values_for(name: str) -> dict[str, str]:
+def values_for(name: str, version: int | None = None) -> dict[str, str]:
     """The inputs each stage really renders its template with, from the filtered kitchen problem."""
     w = kitchen_world()
     proposal: Proposal = to_proposal(good("propose"), w.scene)
@@ -70,22 +75,30 @@ def values_for(name: str) -> dict[str, str]:
     if name == "integrate":
         return {"subtasks": subtasks_text(subtasks, allocated_plans), "team": team_text(TEAM)}
     if name == "llm_as_planner":
-        return {"instruction": INSTRUCTION, "skills": skills, "objects": objects, "team": team_text(TEAM)}
+        values = {"instruction": INSTRUCTION, "skills": skills, "objects": objects, "team": team_text(TEAM)}
+        return values if version == 1 else values | {"domain": domain_to_pddl(w.domain)}
+    if name in ("pddl_problem", "subtask_problem"):
+        values = {"instruction": INSTRUCTION, "domain": domain_to_pddl(w.domain), "scene": objects,
+                  "team": team_text(TEAM)}
+        if name == "subtask_problem":
+            del values["team"]
+            values |= {"subtask": "s1: put the apple in the fridge", "robots": team_text(TEAM[:1])}
+        return values
+    if name == "combine_plans":
+        return {"instruction": INSTRUCTION, "subplans": subtasks_text(subtasks, allocated_plans),
+                "team": team_text(TEAM)}
     if name == "correct_plan":
         return {"instruction": INSTRUCTION, "plan": "t=0 robot1: GoToObject(apple_1)", "skills": skills,
                 "objects": objects, "team": team_text(TEAM)}
     if name == "pddl_goal":
         return {"instruction": INSTRUCTION, "predicates": goal_predicates_text(), "objects": objects}
-    if name == "subtask_goal":
-        return {"instruction": INSTRUCTION, "subtask": "s1: put the apple in the fridge", "robots": team_text(TEAM[:1]),
-                "predicates": goal_predicates_text(), "objects": objects}
     raise AssertionError(f"no test inputs for template {name}: add them here")
 
 
 def test_there_are_templates_for_every_stage() -> None:
     names = {re.sub(r"\.v\d+\.txt$", "", f) for f in FILES}
     assert {"propose", "shallow_filter", "decompose", "allocate", "decompose_allocate", "integrate"} <= names
-    assert {"llm_as_planner", "pddl_goal", "subtask_goal", "correct_plan"} <= names
+    assert {"llm_as_planner", "pddl_problem", "pddl_goal", "subtask_problem", "combine_plans", "correct_plan"} <= names
     assert set(templates.template_files()) == set(FILES)
 
 
@@ -94,13 +107,13 @@ def test_template_renders_with_a_real_filtered_problem(file_name: str) -> None:
     name, version = re.match(r"^(.*)\.v(\d+)\.txt$", file_name).groups()  # type: ignore[union-attr]
     template = templates.load_template(name, int(version))
     assert (PROMPTS / f"{name}.v{version}.schema.json").is_file()
-    values = values_for(name)
+    values = values_for(name, int(version))
     system, user = template.render(**values)
     assert system.strip() and user.strip()
     for value in values.values():
         assert value.strip() in system + user
     assert "$" not in re.sub(r"\$\$", "", system + user)
-    assert template.render(**values_for(name)) == (system, user)  # deterministic
+    assert template.render(**values_for(name, int(version))) == (system, user)  # deterministic
     request = template.request(values)
     assert request.schema_name == name
 

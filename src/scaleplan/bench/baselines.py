@@ -12,11 +12,13 @@
 ``run_llm_p_goal``                ours, an extra: the model writes only the goal (``pddl_goal``) and the
                                   true scene is filled in (method ``llm+p-goal``)
 ``run_lamma_p_pddl``              LaMMA-P: the model decomposes and allocates over the full scene
-                                  (``decompose``, ``allocate``), writes each subtask's PDDL goal
-                                  (``subtask_goal``); Fast Downward ``seq-opt-lmcut`` (``astar(lmcut())``,
-                                  with the time limit) plans each subtask for its robots from the state the
-                                  earlier sub-plans reach; the model combines the sub-plans into one
-                                  parallel schedule (``combine_plans``, LaMMA-P's combiner), executed as is
+                                  (``decompose``, ``allocate``), writes each subtask's whole PDDL problem
+                                  from the domain and a text description of the scene as the earlier
+                                  sub-plans leave it (``subtask_problem``; validation = our parser and the
+                                  scene's objects, one repair round); Fast Downward ``seq-opt-lmcut``
+                                  (``astar(lmcut())``, with the time limit) solves it; the model combines
+                                  the sub-plans into one parallel schedule (``combine_plans``, LaMMA-P's
+                                  combiner), executed as is
 ``run_lamma_p_corrected``         the same, plus one model pass that corrects the combined plan
                                   (``correct_plan``)
 ================================  ==========================================================================
@@ -29,7 +31,7 @@ executes the schedule in ThorSim and scores it.
 
 Where a failure is recorded: a schedule answer that stays wrong (``llm_as_planner``,
 ``combine_plans``, ``correct_plan``) is ``Stage.INTEGRATE``; the llm+p problem or goal ``Stage.PROPOSE``; LaMMA-P's
-decomposition and subtask goals ``Stage.DECOMPOSE``, its allocation ``Stage.ALLOCATE``;
+decomposition and subtask problems ``Stage.DECOMPOSE``, its allocation ``Stage.ALLOCATE``;
 a goal Fast Downward finds no plan for (unsolvable, timeout, planner error) ``Stage.PLAN``.
 """
 
@@ -49,7 +51,7 @@ from scaleplan.pddl.write import domain_to_pddl
 from scaleplan.pipeline.allocate import AllocationTask, dependency_order
 from scaleplan.pipeline.outcome import Proposal, Stage, StageFailure, Subtask, SubtaskPlan
 from scaleplan.pipeline.prompted.allocate import allocate
-from scaleplan.pipeline.prompted.checks import ObjectIndex, robot_pddl
+from scaleplan.pipeline.prompted.checks import ObjectIndex
 from scaleplan.pipeline.prompted.decompose import decompose
 from scaleplan.pipeline.prompted.integrate import CheckedCall, coverage_errors, timed_steps
 from scaleplan.pipeline.prompted.pddl_goal import ask_goal
@@ -63,7 +65,7 @@ from scaleplan.pipeline.prompted.render import (
     unfiltered,
 )
 from scaleplan.pipeline.prompted.templates import load_template
-from scaleplan.pipeline.subplans import State, apply, holds, solve_subtask
+from scaleplan.pipeline.subplans import State, apply, holds
 from scaleplan.planners.grounding import GroundAction
 from scaleplan.planners.registry import PLANNERS
 from scaleplan.robots import Team
@@ -266,7 +268,8 @@ class SubPlans:
 
 def _lamma_p_plan(run: _Run, task_instruction: str, model: ChatModel,
                   planner_timeout: float) -> SubPlans | StageFailure:
-    """LaMMA-P up to the sub-plans: decompose, allocate, a goal per subtask, Fast Downward per subtask."""
+    """LaMMA-P up to the sub-plans: decompose, allocate, a model-written PDDL problem per subtask (validated),
+    Fast Downward per subtask; the true state advances by each sub-plan, for the next subtask's scene."""
     full = unfiltered(run.domain, run.hp)
     made = decompose(model, run.log, task_instruction, Proposal((), ()), full, run.hp, require_steps=False)
     if isinstance(made, StageFailure):
@@ -278,7 +281,6 @@ def _lamma_p_plan(run: _Run, task_instruction: str, model: ChatModel,
     robots_of = {p.subtask: p.robots for p in allocated}
     by_id: dict[str, Subtask] = {s.id: s for s in subtasks}
     order = dependency_order(tuple(AllocationTask(s.id, s.depends_on) for s in subtasks))
-    all_robots = [robot_pddl(run.hp, r.name) for r in run.team]
     state: State = run.hp.problem.init
     subplans: list[tuple[str, tuple[str, ...], tuple[GroundAction, ...]]] = []
     goals: list[Literal] = []
@@ -289,23 +291,26 @@ def _lamma_p_plan(run: _Run, task_instruction: str, model: ChatModel,
             "instruction": task_instruction,
             "subtask": f"{subtask.id}: {subtask.description}",
             "robots": team_text(tuple(r for r in run.team if r.name in robots)),
-            "predicates": goal_predicates_text(),
-            "objects": run.objects(state),
+            "domain": domain_to_pddl(run.domain),
+            "scene": run.objects(state),
         }
-        request = load_template("subtask_goal").request(values)
-        goal, message = ask_goal(model, run.log, request, run.domain, run.hp.problem, Stage.DECOMPOSE.value)
-        if goal is None:
-            return StageFailure(Stage.DECOMPOSE, f"subtask {subtask.id}: {message}")
-        goals.extend(goal)
-        if holds(state, goal):
+        request = load_template("subtask_problem").request(values, max_tokens=16384)
+        answer = ask(model, request, lambda a: problem_errors(str(a["problem"]), run.domain, run.hp)[0],
+                     stage=Stage.DECOMPOSE.value, log=run.log)
+        if not answer.ok:
+            return StageFailure(Stage.DECOMPOSE, f"subtask {subtask.id}: the model's PDDL problem is not usable: "
+                                                 f"{answer.message()}")
+        problem = problem_errors(str(answer.value["problem"]), run.domain, run.hp)[1]
+        assert problem is not None
+        goals.extend(problem.goal)
+        if holds(state, problem.goal):
             subplans.append((subtask.id, tuple(robots), ()))
             continue
-        result = solve_subtask(run.domain, run.hp.problem, state, [robot_pddl(run.hp, r) for r in robots],
-                               all_robots, goal, planner=LAMMA_P_PLANNER, timeout=planner_timeout)
+        result = PLANNERS[LAMMA_P_PLANNER].solve(run.domain, problem, timeout=planner_timeout)
         run.planner_seconds += result.seconds
         if not result.solved:
             return StageFailure(Stage.PLAN, f"subtask {subtask.id}: {LAMMA_P_PLANNER} found no plan for the "
-                                            f"model's goal: {result.status.value}: {result.message}")
+                                            f"model's problem: {result.status.value}: {result.message}")
         for action in result.plan:
             state = apply(run.domain, state, action)
         subplans.append((subtask.id, tuple(robots), tuple(result.plan)))

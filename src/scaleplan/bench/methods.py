@@ -194,7 +194,7 @@ METHODS: dict[str, Method] = {
                "ours: LLM+P with only the goal model-written and the true scene filled in",
                partial(_baseline, name="llm+p-goal")),
         _entry("lamma-p-pddl", True, "baseline",
-               "LaMMA-P: decompose, allocate, a goal per subtask, FD seq-opt-lmcut, the model combines in parallel",
+               "LaMMA-P: decompose, allocate, a PDDL problem per subtask, FD seq-opt-lmcut, the model combines",
                partial(_baseline, name="lamma-p-pddl")),
         _entry("lamma-p-corrected", True, "baseline", "LaMMA-P plus a correcting model pass",
                partial(_baseline, name="lamma-p-corrected")),
