@@ -1,19 +1,22 @@
 """The action graph of a domain (Scale-Plan §III-A): which action schemas can set up which.
 
-One node per action schema. For an action ``a``:
+One node per action schema. ``PRE`` and ``EFF`` are sets of literal *signatures* (the paper's sets of
+predicates, extended to signed literals). For an action ``a``:
 
-* ``PRE(a)`` is the set of *signatures* of its positive precondition literals whose
-  predicate is **fluent** (appears in some action's effects). A signature is the
-  predicate symbol with the declared types of its arguments, e.g.
-  ``holding(robot, knife)`` for ``(holding ?r ?k)`` with ``?r - robot ?k - knife``
-  (a constant contributes its declared type).
-* ``EFF(a)`` is the set of signatures of its add effects.
+* ``PRE(a)`` is the set of signatures of its precondition literals that some action can make true: a
+  positive literal whose predicate some action adds, a negative one whose predicate some action deletes.
+  A signature is the predicate symbol, the sign and the declared types of its arguments, e.g.
+  ``holding(robot, knife)`` for ``(holding ?r ?k)`` with ``?r - robot ?k - knife``, ``¬shut(item)`` for
+  ``(not (shut ?p))`` (a constant contributes its declared type).
+* ``EFF(a)`` is the set of signatures of its add effects (positive) and delete effects (negative).
 
-Two signatures *match* when they have the same predicate symbol and, position by
-position, one argument type is a subtype of the other (the two types can denote a
-common object: an effect ``holding(robot, item)`` can produce a needed
-``holding(robot, knife)`` and vice versa). Set operations below use this matching:
-``PRE(a2) ⊆ EFF(a1)`` means every signature of ``PRE(a2)`` matches some signature
+A negative precondition is satisfied by an effect that deletes the atom: ``¬shut(item)`` in
+``PRE(putobject)`` matches ``¬shut(item)`` in ``EFF(openobject)``.
+
+Two signatures *match* when they have the same predicate symbol and sign and, position by position, one
+argument type is a subtype of the other (the two types can denote a common object: an effect
+``holding(robot, item)`` can produce a needed ``holding(robot, knife)`` and vice versa). Set operations
+below use this matching: ``PRE(a2) ⊆ EFF(a1)`` means every signature of ``PRE(a2)`` matches some signature
 of ``EFF(a1)``; ``PRE(a2) ∩ EFF(a1) ≠ ∅`` means at least one does.
 
 Edges (self-loops are left out: an action never needs itself to start):
@@ -22,22 +25,11 @@ Edges (self-loops are left out: an action never needs itself to start):
 * **relaxed** ``a1 -> a2`` iff it is not strict, ``PRE(a2) ∩ EFF(a1) ≠ ∅``, and ``a2``
   has no incoming strict edge or ``a1`` has no outgoing strict edge.
 
-Why these choices:
-
-* *Static predicates* (never in any effect: object kinds, capabilities, placement
-  rules) can only hold because the initial state says so; no action can supply
-  them, so they would only ever block strict edges. They are left out of ``PRE``.
-  An action whose ``PRE`` is then empty can start from the initial state alone, so it
-  gets no strict edge (an empty set is a subset of everything, which would make
-  every action its strict parent).
-* *Negative preconditions and delete effects* make no edges: a negative
-  precondition ``(not (open ?x))`` usually already holds in the initial state, and
-  when it does not, the action that deletes the atom is a repair, not a producer;
-  adding delete->negative-precondition edges would connect almost every pair of
-  actions that share a predicate. The graph is the paper's *producer* structure.
-  Task-relevant filtering (:mod:`scaleplan.graph.filtering`) does not rely on the
-  graph's edges alone for sufficiency: it also follows deleters of needed negative
-  atoms and the achievers the relaxed rule leaves out.
+Why leave out literals no action can make true (static predicates - object kinds, capabilities,
+placement rules - and, e.g., ``(not (sliced ?t))`` when nothing un-slices): they can only hold because the
+initial state says so; no action can supply them, so they would only ever block strict edges. An action
+whose ``PRE`` is then empty can start from the initial state alone, so it gets no strict edge (an empty set
+is a subset of everything, which would make every action its strict parent).
 
 >>> from scaleplan.pddl.model import ActionSchema, Atom, Domain, Literal, Predicate, TypedName
 >>> d = Domain("d", types=(("x", "object"),), predicates=(Predicate("p", (TypedName("?v", "x"),)),
