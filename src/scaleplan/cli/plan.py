@@ -24,7 +24,7 @@ from rich.console import Console
 from scaleplan.errors import InputError
 from scaleplan.pipeline.outcome import Mode, PlanOutcome, Stage
 from scaleplan.pipeline.report import outcome_json, render_outcome, write_outputs
-from scaleplan.pipeline.request import PlanRequest
+from scaleplan.pipeline.request import Filtering, PlanRequest
 from scaleplan.pipeline.run import plan_instruction
 from scaleplan.planners.registry import PLANNERS
 
@@ -42,6 +42,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--base-url", default=None, help="OpenAI-compatible endpoint (default: $SCALEPLAN_BASE_URL)")
     parser.add_argument("--mode", choices=[m.value for m in Mode], default=Mode.VERIFIED.value,
                         help="verified (default): validate and repair; scale-plan: the paper's method as published")
+    parser.add_argument("--filtering", choices=[f.value for f in Filtering], default=None,
+                        help="graph (the paper's action-graph search; scale-plan's default), relevance (ours; "
+                        "verified's default), none, or model-shallow (needs a model)")
     parser.add_argument("--planner", choices=sorted(PLANNERS), default="builtin",
                         help="planner for subtasks and repairs (default: builtin)")
     parser.add_argument("--execute", action="store_true", help="run the plan in the simulator and report the result")
@@ -88,6 +91,7 @@ def run(args: argparse.Namespace) -> int:
         force_action=not args.no_force,
         use_cache=not args.no_cache,
         llm_timeout=args.llm_timeout,
+        filtering=Filtering(args.filtering) if args.filtering else None,
     )
     outcome, artefacts = plan_instruction(request)
     if args.out is not None:

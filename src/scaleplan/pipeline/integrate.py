@@ -95,6 +95,18 @@ def _clear_of(placed: Sequence[tuple[int, int, frozenset[str]]], start: int, len
     return start
 
 
+def _read_call(hp: HouseholdProblem, robot: str, call: TerminalAction, state: State,
+               where: str) -> GroundAction | str:
+    """One skill call by ``robot`` as its ground action in ``state``, or why it cannot be read."""
+    try:
+        action = household.to_ground_action(hp, Step(0, robot, call.skill, call.args), state)
+    except InputError as exc:
+        return f"step {call}{where} cannot be read: {exc}"
+    if any(a.startswith("?") for a in action.args):
+        return f"step {call}{where} leaves {household.render(hp, action)} underdetermined in this state"
+    return action
+
+
 def grounded_steps(hp: HouseholdProblem, domain: Domain, plan: SubtaskPlan, robots: tuple[str, ...],
                    state: State) -> tuple[GroundAction, ...] | str:
     """A model's skill-level steps as ground actions, read against the evolving state (no checking:
@@ -102,12 +114,9 @@ def grounded_steps(hp: HouseholdProblem, domain: Domain, plan: SubtaskPlan, robo
     actions: list[GroundAction] = []
     robot = (plan.robots or robots)[0]
     for call in plan.steps:
-        try:
-            action = household.to_ground_action(hp, Step(0, robot, call.skill, call.args), state)
-        except InputError as exc:
-            return f"step {call} cannot be read: {exc}"
-        if any(a.startswith("?") for a in action.args):
-            return f"step {call} leaves {household.render(hp, action)} underdetermined in this state"
+        action = _read_call(hp, robot, call, state, "")
+        if isinstance(action, str):
+            return action
         actions.append(action)
         state = apply_all(domain, state, [action])
     return tuple(actions)
@@ -120,12 +129,9 @@ def ground_schedule(hp: HouseholdProblem, domain: Domain, calls: Sequence[tuple[
     first subtask given to its robot that has a step of the same skill."""
     timed: list[TimedAction] = []
     for time, robot, call in sorted(calls, key=lambda c: (c[0], c[1])):
-        try:
-            action = household.to_ground_action(hp, Step(0, robot, call.skill, call.args), state)
-        except InputError as exc:
-            return f"step {call} at time {time} cannot be read: {exc}"
-        if any(a.startswith("?") for a in action.args):
-            return f"step {call} at time {time} leaves {household.render(hp, action)} underdetermined"
+        action = _read_call(hp, robot, call, state, f" at time {time}")
+        if isinstance(action, str):
+            return action
         label = next((p.subtask for p in plans if robot in p.robots and any(s.skill == call.skill for s in p.steps)),
                      next((p.subtask for p in plans if robot in p.robots), ""))
         timed.append(TimedAction(time, action, label))

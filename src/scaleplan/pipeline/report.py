@@ -72,7 +72,7 @@ def render_outcome(console: Console, outcome: PlanOutcome) -> None:
         console.print(f"[dim]note: {note}[/dim]")
     if outcome.filtered is not None:
         f = outcome.filtered
-        console.print(f"filtered: {len(f.kept_actions)}/{f.full_action_count} actions, "
+        console.print(f"filtered ({f.mode}): {len(f.kept_actions)}/{f.full_action_count} actions, "
                       f"{len(f.relevant_objects)}/{f.full_object_count} objects")
         console.print("  actions: " + ", ".join(f.kept_actions), style="dim")
         console.print("  objects: " + ", ".join(f.relevant_objects), style="dim")
