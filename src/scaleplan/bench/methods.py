@@ -3,18 +3,23 @@
 ========================  =====  ===========================================================
 method                    model  what
 ========================  =====  ===========================================================
-``scale-plan``            opt.   the paper's method (offline reasoner without a model)
-``verified``              opt.   ours: Scale-Plan plus validation and repair
-``no-ef``                 opt.   ablation: no environment filtering
-``no-ef+jtp``             opt.   ablation: no filtering, decomposition and allocation in one call
+``scale-plan``            opt.   the paper's method: action-graph filtering (mode ``graph``); with a model the
+                                 model proposes, decomposes, allocates and integrates
+``verified``              opt.   ours: ground-atom relevance filtering, deterministic merge, validation and repair
+``no-ef``                 opt.   ablation: scale-plan without environment filtering
+``no-ef+jtp``             yes    ablation: no filtering, decomposition and allocation in one model call (offline
+                                 there are no model calls to join, so it would only repeat ``no-ef``)
 ``llm-sf``                yes    ablation: the model picks relevant objects (shallow filtering)
 ``offline-fd``            no     reference: the offline reasoner's goals (whatever ``--llm`` says) over the
                                  unfiltered problem, Fast Downward lama
 ``oracle-goals``          no     reference: the task's ground-truth goals straight to filtering and planning
                                  (the ceiling of every method: understanding taken out)
 ``llm-as-planner``        yes    baseline: the model writes multi-robot action sequences
-``llm+p``                 yes    baseline: model-written PDDL problem over the full scene, Fast Downward
-``lamma-p-pddl``          yes    baseline: LaMMA-P, sub-plans combined and executed as is
+``llm+p``                 yes    baseline: LLM+P, the model writes the whole PDDL problem from a text
+                                 description of the scene, Fast Downward solves it
+``llm+p-goal``            yes    ours, an extra: the model writes only the goal, the true scene fills the problem
+``lamma-p-pddl``          yes    baseline: LaMMA-P, Fast Downward sub-plans combined in parallel by the model,
+                                 executed as is
 ``lamma-p-corrected``     yes    baseline: LaMMA-P plus a model pass that corrects the plan
 ========================  =====  ===========================================================
 
@@ -23,7 +28,7 @@ A method that needs a model and is given ``--llm offline`` is not run: its row s
 they return a schedule, which the method executes in ThorSim and scores here.
 
 >>> sorted(m for m in METHODS if not METHODS[m].needs_model)
-['no-ef', 'no-ef+jtp', 'offline-fd', 'oracle-goals', 'scale-plan', 'verified']
+['no-ef', 'offline-fd', 'oracle-goals', 'scale-plan', 'verified']
 """
 
 from __future__ import annotations
@@ -77,7 +82,7 @@ def _pipeline(
     context: JobContext,
     *,
     mode: Mode,
-    filtering: Filtering = Filtering.ACTION_GRAPH,
+    filtering: Filtering | None = None,
     joint: bool = False,
     planner: str = "builtin",
     offline: bool = False,
@@ -170,25 +175,33 @@ def _entry(name: str, needs_model: bool, kind: str, description: str, run: Calla
 METHODS: dict[str, Method] = {
     m.name: m
     for m in (
-        _entry("scale-plan", False, "scale-plan", "the paper's method", partial(_pipeline, mode=Mode.SCALE_PLAN)),
-        _entry("verified", False, "scale-plan", "Scale-Plan plus validation and repair",
+        _entry("scale-plan", False, "scale-plan", "the paper's method: action-graph filtering, plans run as written",
+               partial(_pipeline, mode=Mode.SCALE_PLAN)),
+        _entry("verified", False, "scale-plan",
+               "scale-plan with relevance filtering, the deterministic merge, validation and repair",
                partial(_pipeline, mode=Mode.VERIFIED)),
-        _entry("no-ef+jtp", False, "ablation", "no filtering; decomposition and allocation in one call",
+        _entry("no-ef+jtp", True, "ablation",
+               "no-ef with decomposition and allocation in one model call (needs a model: offline it is no-ef)",
                partial(_pipeline, mode=Mode.SCALE_PLAN, filtering=Filtering.NONE, joint=True)),
-        _entry("no-ef", False, "ablation", "no environment filtering",
+        _entry("no-ef", False, "ablation", "scale-plan without filtering: the whole scene goes to every stage",
                partial(_pipeline, mode=Mode.SCALE_PLAN, filtering=Filtering.NONE)),
-        _entry("llm-sf", True, "ablation", "the model filters objects shallowly",
+        _entry("llm-sf", True, "ablation", "scale-plan with the model, not the action graph, choosing the objects",
                partial(_pipeline, mode=Mode.SCALE_PLAN, filtering=Filtering.MODEL_SHALLOW)),
         _entry("offline-fd", False, "reference", "the reasoner's goals, unfiltered problem, Fast Downward",
                partial(_pipeline, mode=Mode.SCALE_PLAN, filtering=Filtering.NONE, planner="fd-lama", offline=True)),
         _entry("oracle-goals", False, "reference", "the task's own goal entries, then the offline pipeline: "
                "the ceiling of every method (understanding taken out)",
                partial(_pipeline, mode=Mode.VERIFIED, offline=True, oracle=True)),
-        _entry("llm-as-planner", True, "baseline", "the model writes action sequences",
+        _entry("llm-as-planner", True, "baseline", "the model writes the schedule, given the domain",
                partial(_baseline, name="llm-as-planner")),
-        _entry("llm+p", True, "baseline", "model-written PDDL problem, Fast Downward",
+        _entry("llm+p", True, "baseline",
+               "LLM+P: the model writes the whole PDDL problem from the domain and a text scene; Fast Downward",
                partial(_baseline, name="llm+p")),
-        _entry("lamma-p-pddl", True, "baseline", "LaMMA-P, sub-plans executed as is",
+        _entry("llm+p-goal", True, "baseline",
+               "ours: LLM+P with only the goal model-written and the true scene filled in",
+               partial(_baseline, name="llm+p-goal")),
+        _entry("lamma-p-pddl", True, "baseline",
+               "LaMMA-P: decompose, allocate, a PDDL problem per subtask, FD seq-opt-lmcut, the model combines",
                partial(_baseline, name="lamma-p-pddl")),
         _entry("lamma-p-corrected", True, "baseline", "LaMMA-P plus a correcting model pass",
                partial(_baseline, name="lamma-p-corrected")),

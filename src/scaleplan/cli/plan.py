@@ -24,7 +24,7 @@ from scaleplan.cli.output import stdout_console
 from scaleplan.errors import InputError
 from scaleplan.pipeline.outcome import Mode, PlanOutcome, Stage
 from scaleplan.pipeline.report import outcome_json, render_outcome, write_outputs
-from scaleplan.pipeline.request import PlanRequest
+from scaleplan.pipeline.request import Filtering, PlanRequest
 from scaleplan.pipeline.run import plan_instruction
 from scaleplan.planners.registry import PLANNERS
 from scaleplan.sim.thor import PLATFORMS
@@ -50,6 +50,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--base-url", default=None, help="OpenAI-compatible endpoint (default: $SCALEPLAN_BASE_URL)")
     parser.add_argument("--mode", choices=[m.value for m in Mode], default=Mode.VERIFIED.value,
                         help="verified (default): validate and repair; scale-plan: the paper's method as published")
+    parser.add_argument("--filtering", choices=[f.value for f in Filtering], default=None,
+                        help="graph (the paper's action-graph search; scale-plan's default), relevance (ours; "
+                        "verified's default), none, or model-shallow (needs a model)")
     parser.add_argument("--planner", choices=sorted(PLANNERS), default="builtin",
                         help="planner for subtasks and repairs (default: builtin)")
     parser.add_argument("--execute", action="store_true", help="run the plan in the simulator and report the result")
@@ -104,6 +107,7 @@ def run(args: argparse.Namespace) -> int:
         force_action=not args.no_force,
         use_cache=not args.no_cache,
         llm_timeout=args.llm_timeout,
+        filtering=Filtering(args.filtering) if args.filtering else None,
     )
     outcome, _ = plan_instruction(request)
     return report(outcome, args.out, as_json=args.json, allow_partial=args.allow_partial)

@@ -1,19 +1,22 @@
 """The action graph of a domain (Scale-Plan §III-A): which action schemas can set up which.
 
-One node per action schema. For an action ``a``:
+One node per action schema. ``PRE`` and ``EFF`` are sets of literal *signatures* (the paper's sets of
+predicates, extended to signed literals). For an action ``a``:
 
-* ``PRE(a)`` is the set of *signatures* of its positive precondition literals whose
-  predicate is **fluent** (appears in some action's effects). A signature is the
-  predicate symbol with the declared types of its arguments, e.g.
-  ``holding(robot, knife)`` for ``(holding ?r ?k)`` with ``?r - robot ?k - knife``
-  (a constant contributes its declared type).
-* ``EFF(a)`` is the set of signatures of its add effects.
+* ``PRE(a)`` is the set of signatures of its precondition literals that some action can make true: a
+  positive literal whose predicate some action adds, a negative one whose predicate some action deletes.
+  A signature is the predicate symbol, the sign and the declared types of its arguments, e.g.
+  ``holding(robot, knife)`` for ``(holding ?r ?k)`` with ``?r - robot ?k - knife``, ``¬shut(item)`` for
+  ``(not (shut ?p))`` (a constant contributes its declared type).
+* ``EFF(a)`` is the set of signatures of its add effects (positive) and delete effects (negative).
 
-Two signatures *match* when they have the same predicate symbol and, position by
-position, one argument type is a subtype of the other (the two types can denote a
-common object: an effect ``holding(robot, item)`` can produce a needed
-``holding(robot, knife)`` and vice versa). Set operations below use this matching:
-``PRE(a2) ⊆ EFF(a1)`` means every signature of ``PRE(a2)`` matches some signature
+A negative precondition is satisfied by an effect that deletes the atom: ``¬shut(item)`` in
+``PRE(putobject)`` matches ``¬shut(item)`` in ``EFF(openobject)``.
+
+Two signatures *match* when they have the same predicate symbol and sign and, position by position, one
+argument type is a subtype of the other (the two types can denote a common object: an effect
+``holding(robot, item)`` can produce a needed ``holding(robot, knife)`` and vice versa). Set operations
+below use this matching: ``PRE(a2) ⊆ EFF(a1)`` means every signature of ``PRE(a2)`` matches some signature
 of ``EFF(a1)``; ``PRE(a2) ∩ EFF(a1) ≠ ∅`` means at least one does.
 
 Edges (self-loops are left out: an action never needs itself to start):
@@ -22,22 +25,11 @@ Edges (self-loops are left out: an action never needs itself to start):
 * **relaxed** ``a1 -> a2`` iff it is not strict, ``PRE(a2) ∩ EFF(a1) ≠ ∅``, and ``a2``
   has no incoming strict edge or ``a1`` has no outgoing strict edge.
 
-Why these choices:
-
-* *Static predicates* (never in any effect: object kinds, capabilities, placement
-  rules) can only hold because the initial state says so; no action can supply
-  them, so they would only ever block strict edges. They are left out of ``PRE``.
-  An action whose ``PRE`` is then empty can start from the initial state alone, so it
-  gets no strict edge (an empty set is a subset of everything, which would make
-  every action its strict parent).
-* *Negative preconditions and delete effects* make no edges: a negative
-  precondition ``(not (open ?x))`` usually already holds in the initial state, and
-  when it does not, the action that deletes the atom is a repair, not a producer;
-  adding delete->negative-precondition edges would connect almost every pair of
-  actions that share a predicate. The graph is the paper's *producer* structure.
-  Task-relevant filtering (:mod:`scaleplan.graph.filtering`) does not rely on the
-  graph's edges alone for sufficiency: it also follows deleters of needed negative
-  atoms and the achievers the relaxed rule leaves out.
+Why leave out literals no action can make true (static predicates - object kinds, capabilities,
+placement rules - and, e.g., ``(not (sliced ?t))`` when nothing un-slices): they can only hold because the
+initial state says so; no action can supply them, so they would only ever block strict edges. An action
+whose ``PRE`` is then empty can start from the initial state alone, so it gets no strict edge (an empty set
+is a subset of everything, which would make every action its strict parent).
 
 >>> from scaleplan.pddl.model import ActionSchema, Atom, Domain, Literal, Predicate, TypedName
 >>> d = Domain("d", types=(("x", "object"),), predicates=(Predicate("p", (TypedName("?v", "x"),)),
@@ -60,13 +52,14 @@ from scaleplan.pddl.model import EQUALITY, ActionSchema, Atom, Domain
 
 @dataclass(frozen=True, order=True)
 class Signature:
-    """A predicate symbol with argument types: ``holding(robot, knife)``."""
+    """A literal's predicate symbol with argument types: ``holding(robot, knife)``, ``¬shut(item)``."""
 
     predicate: str
     types: tuple[str, ...] = ()
+    positive: bool = True
 
     def __str__(self) -> str:
-        return f"{self.predicate}({', '.join(self.types)})"
+        return f"{'' if self.positive else '¬'}{self.predicate}({', '.join(self.types)})"
 
 
 def fluent_predicates(domain: Domain) -> frozenset[str]:
@@ -74,11 +67,42 @@ def fluent_predicates(domain: Domain) -> frozenset[str]:
     return frozenset(a.predicate for act in domain.actions for a in (*act.add_effects, *act.del_effects))
 
 
-def signature(domain: Domain, action: ActionSchema, atom: Atom) -> Signature:
-    """The signature of ``atom`` as it appears in ``action`` (variables typed by the parameters)."""
+def signature(domain: Domain, action: ActionSchema, atom: Atom, positive: bool = True) -> Signature:
+    """The signature of ``atom`` (negated unless ``positive``) as it appears in ``action``.
+
+    Variables are typed by the action's parameters, constants by their declaration.
+    """
     param_types = {p.name: p.type for p in action.parameters}
     const_types = {c.name: c.type for c in domain.constants}
-    return Signature(atom.predicate, tuple(param_types.get(a) or const_types.get(a, "object") for a in atom.args))
+    types = tuple(param_types.get(a) or const_types.get(a, "object") for a in atom.args)
+    return Signature(atom.predicate, types, positive)
+
+
+def effect_signatures(domain: Domain, action: ActionSchema) -> tuple[Signature, ...]:
+    """``EFF(a)``: add effects as positive, delete effects as negative signatures (sorted)."""
+    found = {signature(domain, action, atom) for atom in action.add_effects}
+    found |= {signature(domain, action, atom, positive=False) for atom in action.del_effects}
+    return tuple(sorted(found))
+
+
+def precondition_signatures(domain: Domain, action: ActionSchema) -> tuple[Signature, ...]:
+    """``PRE(a)``: the precondition literals some action can make true, as signatures (sorted).
+
+    A positive literal counts when some action adds its predicate, a negative one when some action
+    deletes it; the rest (static facts, equality, ``(not (sliced ?t))`` when nothing un-slices) can only
+    hold from the initial state.
+    """
+    added = {atom.predicate for act in domain.actions for atom in act.add_effects}
+    deleted = {atom.predicate for act in domain.actions for atom in act.del_effects}
+    return tuple(
+        sorted(
+            {
+                signature(domain, action, lit.atom, lit.positive)
+                for lit in action.preconditions
+                if lit.atom.predicate != EQUALITY and lit.atom.predicate in (added if lit.positive else deleted)
+            }
+        )
+    )
 
 
 def compatible(domain: Domain, a: str, b: str) -> bool:
@@ -89,6 +113,7 @@ def compatible(domain: Domain, a: str, b: str) -> bool:
 def matches(domain: Domain, needed: Signature, produced: Signature) -> bool:
     return (
         needed.predicate == produced.predicate
+        and needed.positive == produced.positive
         and len(needed.types) == len(produced.types)
         and all(compatible(domain, n, p) for n, p in zip(needed.types, produced.types, strict=True))
     )
@@ -128,16 +153,27 @@ class ActionGraph:
         return tuple(sorted({b for a, b in edges if a == action}))
 
     def backward_closure(self, actions: tuple[str, ...]) -> tuple[str, ...]:
-        """The paper's backward DFS: ``actions`` and every action with a path of edges into them (sorted)."""
-        seen: set[str] = set()
-        stack = list(actions)
+        """The paper's backward DFS from ``actions``: every action with a path of edges into them (sorted).
+
+        Strict predecessors are explored before relaxed ones (:meth:`backward_order` gives the visit order).
+        """
+        return tuple(sorted(self.backward_order(actions)))
+
+    def backward_order(self, actions: tuple[str, ...]) -> tuple[str, ...]:
+        """The order the backward DFS first reaches each action: the start actions, then strict, then relaxed."""
+        strict = {n: self.predecessors(n, strict_only=True) for n in self.nodes}
+        relaxed = {n: tuple(sorted({a for a, b in self.relaxed_edges if b == n})) for n in self.nodes}
+        seen: dict[str, None] = {}
+        stack = list(reversed(actions))
         while stack:
             node = stack.pop()
             if node in seen:
                 continue
-            seen.add(node)
-            stack.extend(self.predecessors(node))
-        return tuple(sorted(seen))
+            seen[node] = None
+            # pushed last, popped first: strict predecessors before relaxed ones
+            stack.extend(reversed(relaxed.get(node, ())))
+            stack.extend(reversed(strict.get(node, ())))
+        return tuple(seen)
 
     def to_text(self) -> str:
         lines = [
@@ -191,19 +227,8 @@ def action_graph(domain: Domain) -> ActionGraph:
     """The action graph of ``domain``, built once per (equal) domain."""
     fluents = fluent_predicates(domain)
     actions = sorted(domain.actions, key=lambda a: a.name)
-    pre = tuple(
-        tuple(
-            sorted(
-                {
-                    signature(domain, a, lit.atom)
-                    for lit in a.preconditions
-                    if lit.positive and lit.atom.predicate != EQUALITY and lit.atom.predicate in fluents
-                }
-            )
-        )
-        for a in actions
-    )
-    eff = tuple(tuple(sorted({signature(domain, a, atom) for atom in a.add_effects})) for a in actions)
+    pre = tuple(precondition_signatures(domain, a) for a in actions)
+    eff = tuple(effect_signatures(domain, a) for a in actions)
     names = tuple(a.name for a in actions)
     strict = []
     for i, a1 in enumerate(names):

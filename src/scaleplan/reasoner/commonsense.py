@@ -6,6 +6,8 @@ phrases, example phrasings and goal templates over object *roles* ("lamps", "scr
 This module holds the mechanisms: loading and validating that file, matching a text against the
 entries (cue phrases, then sentence-embedding similarity to the examples), and grounding each
 matched entry's templates in the scene's actual objects, keeping only goals that can be reached.
+Where things usually belong (``into: home``) is not in that file but in ``data/homes.yaml``, read through
+``scaleplan.reasoner.areas``, so that the reasoner keeps one table of homes.
 
 >>> [(r.need, [str(g) for g in r.goals]) for r in read_needs("I'm off to bed", ["LightSwitch", "Television"])]
 [('sleep', ['LightSwitch is OFF', 'Television is OFF'])]
