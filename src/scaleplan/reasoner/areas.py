@@ -26,7 +26,8 @@ from scaleplan.world.scene import Scene
 
 
 @cache
-def _homes() -> tuple[dict[str, tuple[str, ...]], tuple[str, ...]]:
+def usual_homes() -> tuple[dict[str, tuple[str, ...]], tuple[str, ...]]:
+    """Where each kind of thing belongs (`data/homes.yaml`), and the fallback receptacles, loaded once."""
     raw = yaml.safe_load(resources.files("scaleplan.reasoner").joinpath("data/homes.yaml").read_text("utf-8"))
     homes = {str(k): tuple(str(v) for v in vs) for k, vs in raw["homes"].items()}
     for name in [*homes, *(r for rs in homes.values() for r in rs), *raw["fallback"]]:
@@ -49,7 +50,7 @@ def objects_on(surface: str, scene: Scene) -> list[str]:
 def home_for(item: str, surface: str, present: frozenset[str]) -> str | None:
     """Where ``item`` usually goes, other than ``surface``, among the scene's receptacle types: its usual
     homes first, then the fallback list, allowed without forceAction first, then with it."""
-    homes, fallback = _homes()
+    homes, fallback = usual_homes()
     for force in (False, True):
         for place in (*homes.get(item, ()), *fallback):
             if place != surface and place in present and knowledge.can_place(item, place, force=force):

@@ -31,7 +31,7 @@ import yaml
 
 from scaleplan.errors import InputError
 from scaleplan.reasoner import embeddings
-from scaleplan.reasoner.areas import _homes as usual_homes
+from scaleplan.reasoner.areas import usual_homes
 from scaleplan.reasoner.nouns import NounIndex
 from scaleplan.task import GoalEntry, GoalState
 from scaleplan.world import knowledge

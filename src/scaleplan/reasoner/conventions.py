@@ -123,10 +123,26 @@ def no_goal(intent: Intent, type_name: str) -> Realized:
                     (f"{skill}({type_name}) has no goal state in the benchmark's format; kept as a terminal action",))
 
 
+#: Vessels that go on a burner themselves; heating or boiling one with nothing named in it means water.
+STOVE_VESSELS = ("Kettle", "Pot", "Pan")
+
+
+def boil_water(vessel: str, present: frozenset[str]) -> Realized:
+    """"put the kettle on", "boil the kettle": the vessel filled at the tap, then hot on the stove."""
+    filled = fill(vessel, present) if vessel != "Pan" else Realized()
+    stove = _on_stove(vessel, present, GoalState.HOT, None)
+    if stove.failed or "StoveBurner" not in present:
+        return Realized(failed=(f"heat {vessel} (no StoveBurner in the scene)",))
+    return Realized(filled.goals + stove.goals, filled.actions + stove.actions,
+                    (f"heating the {vessel} means heating water in it on the stove",))
+
+
 def heat(type_name: str, present: frozenset[str], via: str | None) -> Realized:
     """X HOT in the Microwave (default), on the stove, or toasted, when the instruction names those."""
     if via == "Toaster" and "Toaster" in present:
         return toast(present)
+    if type_name in STOVE_VESSELS and "StoveBurner" in present:
+        return boil_water(type_name, present)
     if via in ("StoveBurner", "Pan", "Pot") and "StoveBurner" in present:
         return _on_stove(type_name, present, GoalState.HOT, via)
     if "Microwave" in present:
@@ -171,6 +187,8 @@ def cookable_form(type_name: str) -> str | None:
 def cook(type_name: str, present: frozenset[str], verb: str, via: str | None) -> Realized:
     """X COOKED: bread pieces in the Toaster; fry/boil or a named pan/stove on the stove; else the Microwave."""
     form = cookable_form(type_name)
+    if form is None and type_name in STOVE_VESSELS:  # "boil the kettle"
+        return boil_water(type_name, present)
     if form is None:
         return Realized(failed=(f"cook {type_name} ({type_name} cannot be cooked in AI2-THOR)",))
     notes = () if form == type_name else (f"cooking {type_name} means cooking its pieces ({form})",)

@@ -216,7 +216,7 @@ def _with_needs(text: str, readings: list[ClauseReading], lost: list[list[str]],
     A clause that asked for nothing is read against the knowledge; when no clause asked for anything,
     the whole instruction is. What the knowledge explains is no longer counted as not understood."""
     readings = list(readings)
-    empty = [i for i, r in enumerate(readings) if not r.goals and not r.actions and r.intent is None]
+    empty = [i for i, r in enumerate(readings) if not r.goals and not r.actions and (r.intent is None or lost[i])]
     if not empty:
         return readings
     whole = len(empty) == len(readings) or not any(r.goals or r.actions for r in readings)
@@ -511,6 +511,13 @@ def _read_clause(clause: RawClause, position: int, reader: ObjectReader, present
         lost.append(verb)
     if intent is None:
         intent = _verbless_intent(objects, destination, states, position, context)
+    if intent == Intent.SWITCH_ON and objects.groups and all(t in conv.STOVE_VESSELS for g in objects.groups
+                                                             for t in g.items):
+        intent = Intent.HEAT  # "put the kettle on": a kettle is not switched, it is heated
+    if intent == Intent.MAKE and destination is None and not states and objects.groups and all(
+            conv.cookable_form(t) is not None and conv.has_flag(t, "pickupable") for g in objects.groups
+            for t in g.items):
+        intent = Intent.COOK  # "make me some toast", "make the potatoes": food is made by cooking it
     if intent in (Intent.MAKE, Intent.PUT, Intent.PICK) and destination is None and states:
         intent = conv.STATE_INTENT[GoalState(states[-1])]
         explicit_cold = explicit_cold or states[-1] == "COLD"

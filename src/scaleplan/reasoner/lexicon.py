@@ -148,6 +148,7 @@ STATE_WORDS: Mapping[str, str] = MappingProxyType(
         "frozen": "COLD", "broken": "BROKEN", "smashed": "BROKEN", "filled": "FILLED", "full": "FILLED",
         "empty": "EMPTY", "emptied": "EMPTY", "bare": "EMPTY", "cleared": "EMPTY", "lit": "ON", "running": "ON",
         "lighted": "ON", "unlit": "OFF", "dark": "OFF",
+        "boiling": "HOT", "spotless": "CLEANED", "sparkling": "CLEANED",
     }
 )
 
