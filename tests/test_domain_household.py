@@ -20,6 +20,7 @@ from scaleplan.domains.household import (
     goal_from_entries,
     ground_terminal_action,
     mass_class_of,
+    mass_thresholds,
     problem_from_scene,
     render,
     resolve_object,
@@ -132,7 +133,26 @@ def test_mass_classes_encode_single_and_pair_capacities() -> None:
     assert Atom("lifts", ("robot1", "mass-1")) in init and Atom("lifts", ("robot1", "mass-any")) not in init
     unlimited = problem_from_scene(kitchen(), WEAK_AND_STRONG).problem.init
     assert Atom("lifts", ("strong", "mass-any")) in unlimited
-    assert Atom("lifts", ("weak", "mass-1")) in unlimited and Atom("lifts", ("weak", "mass-2")) not in unlimited
+    # every object of the kitchen is over 0.05 kg: no class is left for the weak robot, and no object needs a pair
+    assert not [a for a in unlimited if a.predicate in ("lifts", "lifts-together") and "weak" in a.args]
+
+
+def test_joint_lift_facts_only_for_classes_no_robot_lifts_alone() -> None:
+    team = (Robot("r1", frozenset(SKILLS), mass_capacity=2.0), Robot("r2", frozenset(SKILLS), mass_capacity=2.0),
+            Robot("r3", frozenset(SKILLS), mass_capacity=1.0))
+    init = problem_from_scene(kitchen(), team).problem.init
+    joint = {a for a in init if a.predicate == "lifts-together"}
+    pot_class = next(a.args[1] for a in init if a.predicate == "mass-class" and a.args[0] == "pot_1")
+    assert joint and {a.args[2] for a in joint} == {pot_class}  # the 3 kg pot; the lighter ones need no pair
+    assert Atom("lifts-together", ("r1", "r2", pot_class)) in joint and Atom("lifts", ("r1", pot_class)) not in init
+    with_strong = problem_from_scene(kitchen(), (*team, Robot("r4", frozenset(SKILLS)))).problem.init
+    assert not [a for a in with_strong if a.predicate == "lifts-together"]
+
+
+def test_mass_classes_come_from_distinct_capacities_not_from_every_pair() -> None:
+    team = tuple(Robot(f"r{i}", frozenset(SKILLS), mass_capacity=1.0 + i % 3) for i in range(60))
+    assert mass_thresholds(team) == (1.0, 2.0, 3.0, 4.0, 5.0, 6.0)
+    assert mass_thresholds(team[:2]) == (1.0, 2.0, 3.0)
 
 
 def test_a_scene_without_floor_gets_a_virtual_drop_target() -> None:

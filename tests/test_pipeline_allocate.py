@@ -56,18 +56,37 @@ def test_cycle_and_unknown_dependency_are_errors() -> None:
         dependency_order((AllocationTask("a", ("zzz",)),))
 
 
-def test_greedy_beyond_the_exact_limit(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(allocation, "EXACT_LIMIT", 1)
-    tasks = tuple(AllocationTask(f"t{i}") for i in range(4))
-    options = {t.id: tuple(Option((r,), 2) for r in TEAM) for t in tasks}
+def test_a_time_limit_returns_the_best_found_with_its_gap(monkeypatch: pytest.MonkeyPatch) -> None:
+    tasks = tuple(AllocationTask(f"t{i}") for i in range(12))
+    options = {t.id: tuple(Option((r,), 2 + (i + j) % 3) for j, r in enumerate(TEAM)) for i, t in enumerate(tasks)}
+    stopped = allocate(tasks, options, TEAM, time_limit=0.0)
+    assert not stopped.exact and stopped.lower_bound <= stopped.makespan
+    assert stopped.gap == (stopped.makespan - stopped.lower_bound) / stopped.makespan
+    finished = allocate(tasks, options, TEAM, time_limit=30.0)
+    assert finished.exact and finished.gap == 0.0
+    assert stopped.lower_bound <= finished.makespan <= stopped.makespan
+
+
+def test_interchangeable_robots_scale_past_the_old_enumeration_cliff() -> None:
+    team = tuple(f"r{i}" for i in range(30))
+    tasks = tuple(AllocationTask(f"t{i}", (f"t{i - 1}",) if i % 4 == 3 else ()) for i in range(24))
+    options = {t.id: tuple(Option((r,), 3 + i % 2) for r in team) for i, t in enumerate(tasks)}
+    result = allocate(tasks, options, team, time_limit=30.0)
+    assert result.exact  # 30^24 assignments; the robots are one class, so a handful of choices per subtask
+    assert result.makespan == 7  # t2 (3) then t3 (4) is the longest chain
+
+
+def test_symmetry_is_only_assumed_where_options_say_so() -> None:
+    tasks = (AllocationTask("a"), AllocationTask("b"))
+    options = {"a": (Option(("robot1",), 2), Option(("robot2",), 2)),
+               "b": (Option(("robot1",), 2), Option(("robot2",), 9))}
     result = allocate(tasks, options, TEAM)
-    assert not result.exact
-    assert result.makespan == 4
+    assert result.makespan == 2 and result.assignment["a"].robots == ("robot2",)
 
 
 @st.composite
 def problems(draw: st.DrawFn) -> tuple[tuple[AllocationTask, ...], dict[str, tuple[Option, ...]]]:
-    n = draw(st.integers(1, 4))
+    n = draw(st.integers(1, 5))
     tasks = []
     for i in range(n):
         deps = tuple(f"t{j}" for j in range(i) if draw(st.booleans()))
@@ -75,7 +94,11 @@ def problems(draw: st.DrawFn) -> tuple[tuple[AllocationTask, ...], dict[str, tup
     options = {}
     for t in tasks:
         robots = draw(st.lists(st.sampled_from(TEAM), min_size=1, max_size=3, unique=True))
-        options[t.id] = tuple(Option((r,), draw(st.integers(0, 6))) for r in robots)
+        made = [Option((r,), draw(st.integers(0, 6))) for r in robots]
+        if draw(st.booleans()):
+            made.append(Option(tuple(sorted(draw(st.sets(st.sampled_from(TEAM), min_size=2, max_size=2)))),
+                               draw(st.integers(0, 6))))
+        options[t.id] = tuple(made)
     return tuple(tasks), options
 
 
@@ -85,10 +108,19 @@ def test_exact_matches_brute_force(problem: tuple[tuple[AllocationTask, ...], di
     tasks, options = problem
     result = allocate(tasks, options, TEAM)
     ordered = dependency_order(tasks)
-    best = min(
-        allocation._schedule(ordered, combo)[1] for combo in itertools.product(*(options[t.id] for t in ordered))
-    )
-    assert result.exact and result.makespan == best
+    rank = {r: i for i, r in enumerate(TEAM)}
+
+    def key(combo: tuple[Option, ...]) -> tuple[object, ...]:
+        used = len({r for o in combo for r in o.robots})
+        prefs = tuple((len(o.robots), tuple(rank[r] for r in o.robots), o.duration) for o in combo)
+        return (allocation._schedule(ordered, combo)[1], used, prefs)
+
+    sort = {t.id: sorted(options[t.id], key=lambda o: (len(o.robots), tuple(rank[r] for r in o.robots), o.duration))
+            for t in ordered}
+    best = min(itertools.product(*(sort[t.id] for t in ordered)), key=key)
+    # the same choice as trying every assignment, tie-breaks included
+    assert result.exact and result.makespan == key(best)[0]
+    assert tuple(result.assignment[t.id] for t in ordered) == best
     for t in tasks:
         for d in t.depends_on:
             assert result.start[t.id] >= result.start[d] + result.assignment[d].duration

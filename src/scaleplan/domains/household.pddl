@@ -21,10 +21,12 @@
     (can-breakobject ?r - robot) (can-throwobject ?r - robot) (can-drophandobject ?r - robot)
     (can-pushobject ?r - robot) (can-pullobject ?r - robot)
     (lifts ?r - robot ?c - massclass)                     ; r alone may lift objects of mass class c
-    (lifts-together ?r1 - robot ?r2 - robot ?c - massclass) ; r1 and r2 together may (r1 before r2 by name)
+    (lifts-together ?r1 - robot ?r2 - robot ?c - massclass) ; r1 and r2 together may (r1 before r2 by name);
+                                                          ; only for classes no robot of the team lifts alone
     (mass-class ?o - item ?c - massclass)
     ; --- static object capabilities ----------------------------------------------------------------
     (pickupable ?o - item) (receptacle ?o - item) (openable ?o - item) (must-open ?o - item)
+    (destination ?p - item)   ; a receptacle PutObject may use: fixed ones, and portable ones the task names
     (interlocked ?o - item)   ; a Microwave: closed to switch on, off to open
     (toggleable ?o - item) (sliceable ?o - item) (breakable ?o - item) (movable ?o - item)
     (fillable ?o - item) (slicer ?o - item) (basin ?o - item) (floor ?o - item)
@@ -79,7 +81,7 @@
   (:action putobject
     :parameters (?r - robot ?o - item ?p - item ?k - kind ?kp - kind)
     :precondition (and (can-putobject ?r) (at ?r ?p) (holding ?r ?o) (not (joint ?o))
-                       (receptacle ?p) (not (= ?o ?p)) (not (shut ?p)) (not (held ?p))
+                       (receptacle ?p) (destination ?p) (not (= ?o ?p)) (not (shut ?p)) (not (held ?p))
                        (kind ?o ?k) (kind ?p ?kp) (fits ?k ?kp))
     :effect (and (in ?o ?p) (handempty ?r) (not (holding ?r ?o)) (not (held ?o))))
 
@@ -87,7 +89,7 @@
     :parameters (?r1 - robot ?r2 - robot ?o - item ?p - item ?k - kind ?kp - kind)
     :precondition (and (not (= ?r1 ?r2)) (can-putobject ?r1) (can-putobject ?r2) (at ?r1 ?p) (at ?r2 ?p)
                        (holding ?r1 ?o) (holding ?r2 ?o) (joint ?o)
-                       (receptacle ?p) (not (= ?o ?p)) (not (shut ?p)) (not (held ?p))
+                       (receptacle ?p) (destination ?p) (not (= ?o ?p)) (not (shut ?p)) (not (held ?p))
                        (kind ?o ?k) (kind ?p ?kp) (fits ?k ?kp))
     :effect (and (in ?o ?p) (handempty ?r1) (handempty ?r2) (not (holding ?r1 ?o)) (not (holding ?r2 ?o))
                  (not (held ?o)) (not (joint ?o))))

@@ -26,6 +26,7 @@ from scaleplan.domains.household_problem import (
     mass_class_of,
     mass_thresholds,
     problem_from_scene,
+    scoped_to_task,
     shared_objects,
     with_goal,
 )
@@ -66,6 +67,7 @@ __all__ = [
     "problem_from_scene",
     "render",
     "resolve_object",
+    "scoped_to_task",
     "shared_objects",
     "to_ground_action",
     "to_step",

@@ -16,7 +16,7 @@ robot x mass-class facts.
 >>> hp.pddl_names["Apple|1"], hp.object_ids["fridge_1"]
 ('apple_1', 'Fridge|1')
 >>> sorted(a.predicate for a in hp.problem.init if a.args[:1] == ("fridge_1",))
-['cold-source', 'kind', 'must-open', 'openable', 'receptacle', 'shut']
+['cold-source', 'destination', 'kind', 'must-open', 'openable', 'receptacle', 'shut']
 >>> Atom("in", ("apple_1", "fridge_1")) in hp.problem.init
 True
 """
@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import math
 import re
-from collections import defaultdict
+from collections import Counter, defaultdict
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cache
@@ -135,14 +135,16 @@ def _name_objects(scene: Scene) -> tuple[dict[str, str], dict[str, str]]:
 
 
 def mass_thresholds(team: Team) -> tuple[float, ...]:
-    """Sorted distinct finite capacities of single robots and of pairs (the mass class bounds)."""
-    caps = [r.mass_capacity for r in team]
-    values = {c for c in caps if c is not None}
-    for i, a in enumerate(caps):
-        for b in caps[i + 1:]:
-            if a is not None and b is not None:
-                values.add(a + b)
-    return tuple(sorted(values))
+    """Sorted distinct finite capacities of single robots and of pairs (the mass class bounds).
+
+    Pair sums come from the distinct capacities, not from every pair of robots: a team of a hundred robots of
+    three kinds has three capacities and at most six sums.
+    """
+    counts = Counter(r.mass_capacity for r in team if r.mass_capacity is not None)
+    values = sorted(counts)
+    sums = {a + b for i, a in enumerate(values) for b in values[i + 1:]}
+    sums |= {2 * c for c in values if counts[c] > 1}  # two robots of the same capacity
+    return tuple(sorted(set(values) | sums))
 
 
 def mass_class_of(mass: float, thresholds: tuple[float, ...]) -> str:
@@ -157,24 +159,34 @@ def mass_class_of(mass: float, thresholds: tuple[float, ...]) -> str:
     return HEAVIEST_CLASS
 
 
-def _robot_facts(team: Team, thresholds: tuple[float, ...]) -> Iterable[Atom]:
+def _robot_facts(team: Team, thresholds: tuple[float, ...], used: frozenset[str]) -> Iterable[Atom]:
+    """Skills and lifting facts over the mass classes some object is in (``used``).
+
+    Joint-lift facts exist only for a class no robot of the team lifts alone: a coalition is then the only way
+    to lift such an object, and a team that needs none has no coalition groundings at all (which keeps Fast
+    Downward's invariant synthesis, and the team size, out of trouble).
+    """
     classes = [(f"mass-{i}", limit) for i, limit in enumerate(thresholds, start=1)] + [(HEAVIEST_CLASS, math.inf)]
+    classes = [(cls, limit) for cls, limit in classes if cls in used]
+    capacity = {pddl_word(r.name): math.inf if r.mass_capacity is None else r.mass_capacity for r in team}
+    strongest = max(capacity.values(), default=0.0)
     for robot in team:
         name = pddl_word(robot.name)
         yield Atom("handempty", (name,))
         for skill in sorted(robot.skills):
             yield Atom("can-" + skill.lower(), (name,))
-        cap = math.inf if robot.mass_capacity is None else robot.mass_capacity
         for cls, limit in classes:
-            if cap >= limit:
+            if capacity[name] >= limit:
                 yield Atom("lifts", (name, cls))
-    ordered = sorted(team, key=lambda r: pddl_word(r.name))
-    for i, first in enumerate(ordered):
-        for second in ordered[i + 1:]:
-            total = sum(math.inf if r.mass_capacity is None else r.mass_capacity for r in (first, second))
-            for cls, limit in classes:
-                if total >= limit:
-                    yield Atom("lifts-together", (pddl_word(first.name), pddl_word(second.name), cls))
+    heavy = [(cls, limit) for cls, limit in classes if strongest < limit]
+    if not heavy:
+        return
+    ordered = sorted(capacity.items())
+    for i, (first, cap_first) in enumerate(ordered):
+        for second, cap_second in ordered[i + 1:]:
+            for cls, limit in heavy:
+                if cap_first + cap_second >= limit:
+                    yield Atom("lifts-together", (first, second, cls))
 
 
 def _nearest(position: tuple[float, float, float], candidates: list[SceneObject]) -> SceneObject | None:
@@ -300,7 +312,8 @@ def problem_from_scene(scene: Scene, team: Team, goal: tuple[Literal, ...] = (),
     robots = _check_robot_names(team, names)
     pddl_of = {object_id: name for name, object_id in names.items()}
     thresholds = mass_thresholds(team)
-    init: set[Atom] = set(_robot_facts(team, thresholds))
+    init: set[Atom] = set()
+    used_classes: set[str] = set()
     held_types: set[str] = set()
     receptacle_types: set[str] = set()
     sliceable: set[str] = set()
@@ -318,11 +331,14 @@ def problem_from_scene(scene: Scene, team: Team, goal: tuple[Literal, ...] = (),
         init.update(_object_facts(obj, name, caps, kind_name(current), info))
         if "pickupable" in caps:
             held_types.add(current)
-            init.add(Atom("mass-class", (name, mass_class_of(obj.mass, thresholds))))
+            mass_class = mass_class_of(obj.mass, thresholds)
+            used_classes.add(mass_class)
+            init.add(Atom("mass-class", (name, mass_class)))
             if obj.parent is None:
                 init.add(Atom("in", (name, floors[0])))
         if "receptacle" in caps:
             receptacle_types.add(current)
+            init.add(Atom("destination", (name,)))
         if "sliceable" in caps and info is not None and info.sliced_type:
             sliceable.add(obj.object_type)
             held_types.add(info.sliced_type)
@@ -331,6 +347,7 @@ def problem_from_scene(scene: Scene, team: Team, goal: tuple[Literal, ...] = (),
             init.add(Atom("in", (name, pddl_of[obj.parent])))
         if obj.object_type == "Floor":
             init.add(Atom("floor", (name,)))
+    init.update(_robot_facts(team, thresholds, frozenset(used_classes)))
     init.update(_type_facts(held_types, receptacle_types, sliceable, force_action))
     init.update(_water_facts(scene, pddl_of))
     init.update(Atom("knob-for", (pddl_of[k], pddl_of[b])) for k, b in _knob_pairs(scene))
@@ -349,7 +366,7 @@ def problem_from_scene(scene: Scene, team: Team, goal: tuple[Literal, ...] = (),
     display.update({r: robots[r] for r in robots})
     objects += [TypedName(k, "kind") for k in sorted(kinds)]
     mass_names = [f"mass-{i}" for i in range(1, len(thresholds) + 1)] + [HEAVIEST_CLASS]
-    objects += [TypedName(m, "massclass") for m in mass_names]
+    objects += [TypedName(m, "massclass") for m in mass_names if m in used_classes or m == HEAVIEST_CLASS]
     problem = Problem(f"{pddl_word(scene.name)}-problem", DOMAIN_NAME, tuple(objects), frozenset(init), goal)
     return HouseholdProblem(
         problem=problem,
@@ -358,7 +375,8 @@ def problem_from_scene(scene: Scene, team: Team, goal: tuple[Literal, ...] = (),
         kinds=MappingProxyType(kinds),
         types=MappingProxyType(types),
         display=MappingProxyType(display),
-        mass_limits=MappingProxyType({f"mass-{i}": t for i, t in enumerate(thresholds, start=1)}),
+        mass_limits=MappingProxyType({f"mass-{i}": t for i, t in enumerate(thresholds, start=1)
+                                      if f"mass-{i}" in used_classes}),
         force_action=force_action,
     )
 
@@ -391,5 +409,39 @@ def with_goal(hp: HouseholdProblem, goal: tuple[Literal, ...]) -> HouseholdProbl
                             hp.mass_limits, hp.force_action)
 
 
-__all__ = ["HouseholdProblem", "mass_class_of", "mass_thresholds", "problem_from_scene", "shared_objects",
-           "with_goal"]
+HEATING_GOALS = frozenset({"hot", "cooked"})
+
+
+def scoped_to_task(hp: HouseholdProblem, named: Iterable[str]) -> HouseholdProblem:
+    """The problem with PutObject limited to the destinations a task can need.
+
+    Fixed receptacles (not pickupable: counters, the fridge, cabinets, the sink) stay destinations;
+    a portable one (a bowl, a plate, a box) stays one only when the task names it (``named``: the goal's and
+    the terminal actions' arguments), or when it is a stove vessel (what a StoveBurner takes) and the goal
+    heats or cooks something. Staging an object in an unnamed bowl is never needed (a counter does), and
+    without the rule every pickupable object pairs with every portable receptacle: ground operators grow as
+    N² in clutter.
+
+    >>> from scaleplan.robots import Robot
+    >>> from scaleplan.world.scene import Scene, SceneObject
+    >>> scene = Scene("demo", "kitchen", (SceneObject("CounterTop|1", "CounterTop"),
+    ...     SceneObject("Bowl|1", "Bowl", parent="CounterTop|1"),
+    ...     SceneObject("Plate|1", "Plate", parent="CounterTop|1")))
+    >>> hp = scoped_to_task(problem_from_scene(scene, (Robot("robot1", frozenset({"PutObject"})),)), ["bowl_1"])
+    >>> sorted(a.args[0] for a in hp.problem.init if a.predicate == "destination")
+    ['bowl_1', 'countertop_1']
+    """
+    p = hp.problem
+    keep = set(named)
+    if any(lit.positive and lit.atom.predicate in HEATING_GOALS for lit in p.goal):
+        vessels = knowledge.SPECIFIC_RECEPTACLES.get(BURNER, frozenset())
+        keep |= {name for name, t in hp.types.items() if t in vessels}
+    portable = {a.args[0] for a in p.init if a.predicate == "pickupable"}
+    dropped = {a for a in p.init if a.predicate == "destination" and a.args[0] in portable and a.args[0] not in keep}
+    problem = Problem(p.name, p.domain_name, p.objects, p.init - dropped, p.goal)
+    return HouseholdProblem(problem, hp.object_ids, hp.pddl_names, hp.kinds, hp.types, hp.display,
+                            hp.mass_limits, hp.force_action)
+
+
+__all__ = ["HouseholdProblem", "mass_class_of", "mass_thresholds", "problem_from_scene", "scoped_to_task",
+           "shared_objects", "with_goal"]

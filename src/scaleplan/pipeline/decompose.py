@@ -7,7 +7,9 @@ entries' states no action covers join the subtask that shares an object with the
 Options (who can do a subtask, how long it takes) come from the planner on the
 filtered problem: every single robot; two-robot coalitions only when no robot can
 do it alone (an object too heavy, a skill missing); the whole team only when no pair
-can. A subtask impossible from the
+can. Interchangeable robots (same skills, same capacity, same state) are planned for
+once per class and the plan renamed for the others, so a team of a hundred robots of
+three kinds costs three plans, not a hundred. A subtask impossible from the
 initial state is planned from the state after the subtasks before it, and then waits
 for them.
 
@@ -30,7 +32,7 @@ from scaleplan.pddl.model import Literal
 from scaleplan.pipeline.allocate import Option
 from scaleplan.pipeline.outcome import Proposal, Subtask
 from scaleplan.pipeline.relevance import GroundedTask
-from scaleplan.pipeline.subplans import State, apply_all, solve_subtask
+from scaleplan.pipeline.subplans import State, SubtaskSolver, apply_all
 from scaleplan.planners.grounding import GroundAction
 from scaleplan.robots import Team
 
@@ -99,33 +101,73 @@ def subtasks_from(task: GroundedTask, proposal: Proposal) -> tuple[Subtask, ...]
     return tuple(subtasks)
 
 
+def robot_classes(hp: HouseholdProblem, team: Team, state: State) -> dict[str, str]:
+    """PDDL robot name -> its class representative: robots with the same skills and capacity whose state
+    atoms are the same up to their name (same place, same hands) are interchangeable.
+
+    >>> from scaleplan.robots import Robot
+    >>> from scaleplan.world.scene import Scene
+    >>> team = (Robot("a", frozenset({"GoToObject"})), Robot("b", frozenset({"GoToObject"})),
+    ...         Robot("c", frozenset({"GoToObject"}), mass_capacity=1.0))
+    >>> hp = household.problem_from_scene(Scene("empty", "kitchen", ()), team)
+    >>> robot_classes(hp, team, hp.problem.init)
+    {'a': 'a', 'b': 'a', 'c': 'c'}
+    """
+    names = {hp.pddl_names[r.name]: r for r in team}
+    about: dict[str, set[tuple[str, tuple[str, ...]]]] = {n: set() for n in names}
+    for atom in state:
+        mentioned = [a for a in atom.args if a in names]
+        if len(mentioned) == 1:  # pair facts follow from capacities, which the key holds
+            about[mentioned[0]].add((atom.predicate, tuple("*" if a in names else a for a in atom.args)))
+    classes: dict[str, str] = {}
+    first: dict[tuple[object, ...], str] = {}
+    for name, robot in names.items():
+        key = (robot.skills, robot.mass_capacity, frozenset(about[name]))
+        classes[name] = first.setdefault(key, name)
+    return classes
+
+
+def _renamed(plan: tuple[GroundAction, ...], names: dict[str, str]) -> tuple[GroundAction, ...]:
+    return tuple(GroundAction(a.name, tuple(names.get(x, x) for x in a.args)) for a in plan)
+
+
 def plan_options(filtered: FilteredProblem, hp: HouseholdProblem, team: Team, subtask: Subtask, state: State, *,
-                 planner: str, timeout: float) -> SubtaskOptions:
-    """Plans for the subtask by each robot alone, else by each pair of robots."""
+                 planner: str, timeout: float, solver: SubtaskSolver | None = None) -> SubtaskOptions:
+    """Plans for the subtask by each robot alone, else by each pair of robots, else the whole team."""
     robots = tuple(hp.pddl_names[r.name] for r in team)
+    solver = solver or SubtaskSolver(filtered.domain, filtered.problem, robots, planner=planner, timeout=timeout)
+    classes = robot_classes(hp, team, state)
     found: list[tuple[tuple[str, ...], tuple[GroundAction, ...]]] = []
     last = ""
+    # One plan per class of groups: a group's class is its members' classes (a pair of one class needs two).
+    solved: dict[tuple[str, ...], tuple[tuple[str, ...], tuple[GroundAction, ...] | None]] = {}
     groups = [list(itertools.combinations(robots, size)) for size in range(1, min(MAX_COALITION, len(robots)) + 1)]
     if len(robots) > MAX_COALITION:
         groups.append([robots])  # the whole team, when no pair has every skill the subtask needs
     for candidates in groups:
         for group in candidates:
-            result = solve_subtask(filtered.domain, filtered.problem, state, group, robots, subtask.goal,
-                                   planner=planner, timeout=timeout)
-            if result.solved:
-                found.append((tuple(hp.object_ids[r] for r in group), result.plan))
-            else:
-                last = result.message
+            key = tuple(classes[r] for r in group) if len(group) <= MAX_COALITION else group
+            if key not in solved:
+                result = solver.solve(state, group, subtask.goal)
+                solved[key] = (group, result.plan if result.solved else None)
+                if not result.solved:
+                    last = result.message
+            representative, plan = solved[key]
+            if plan is not None:
+                found.append((tuple(hp.object_ids[r] for r in group),
+                              _renamed(plan, dict(zip(representative, group, strict=True)))))
         if found:
             break
     return SubtaskOptions(subtask.id, tuple(found), "" if found else last)
 
 
 def decompose_offline(task: GroundedTask, proposal: Proposal, filtered: FilteredProblem, team: Team, *,
-                      planner: str = "builtin", timeout: float = 30.0
+                      planner: str = "builtin", timeout: float = 30.0, solver: SubtaskSolver | None = None
                       ) -> tuple[tuple[Subtask, ...], dict[str, SubtaskOptions]]:
     """Subtasks with their dependencies, and each one's options (see the module docstring)."""
     hp = task.hp
+    solver = solver or SubtaskSolver(filtered.domain, filtered.problem, [hp.pddl_names[r.name] for r in team],
+                                     planner=planner, timeout=timeout)
     subtasks = list(subtasks_from(task, proposal))
     robot_names = frozenset(hp.pddl_names[r.name] for r in team)
     init = filtered.problem.init
@@ -133,9 +175,10 @@ def decompose_offline(task: GroundedTask, proposal: Proposal, filtered: Filtered
     options: dict[str, SubtaskOptions] = {}
     touched: dict[str, frozenset[str]] = {}
     for i, subtask in enumerate(subtasks):
-        found = plan_options(filtered, hp, team, subtask, init, planner=planner, timeout=timeout)
+        found = plan_options(filtered, hp, team, subtask, init, planner=planner, timeout=timeout, solver=solver)
         if not found.plans and i > 0:
-            found = plan_options(filtered, hp, team, subtask, sequential_state, planner=planner, timeout=timeout)
+            found = plan_options(filtered, hp, team, subtask, sequential_state, planner=planner, timeout=timeout,
+                                 solver=solver)
             if found.plans:
                 earlier = tuple(s.id for s in subtasks[:i])
                 subtask = replace(subtask, depends_on=tuple(sorted(set(subtask.depends_on) | set(earlier))))

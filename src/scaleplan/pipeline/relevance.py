@@ -41,8 +41,14 @@ class GroundedTask:
         return self.hp.problem.goal
 
 
-def ground_proposal(proposal: Proposal, scene: Scene, team: Team, *, force_action: bool = True) -> GroundedTask:
-    """Raises InputError (naming the action or entry) when nothing of the proposal can be grounded."""
+def ground_proposal(proposal: Proposal, scene: Scene, team: Team, *, force_action: bool = True,
+                    scoped: bool = True) -> GroundedTask:
+    """Raises InputError (naming the action or entry) when nothing of the proposal can be grounded.
+
+    ``scoped`` limits PutObject to the destinations the task can need (:func:`household.scoped_to_task`):
+    right when a planner writes every sub-plan; a model's plan may stage objects anywhere, so the model
+    path passes False.
+    """
     hp = household.problem_from_scene(scene, team, force_action=force_action)
     terminal: list[GroundAction] = []
     action_goals: list[tuple[Literal, ...]] = []
@@ -67,6 +73,11 @@ def ground_proposal(proposal: Proposal, scene: Scene, team: Team, *, force_actio
         reasons = "; ".join(notes or ["no goals"])
         raise InputError(f"nothing in the instruction could be grounded in the scene: {reasons}")
     hp = household.with_goal(hp, final_goal(entry_goals, action_goals))
+    if scoped:
+        named = {a for action in terminal for a in action.args}
+        named |= {a for literals in (*action_goals, entry_goals, hp.problem.goal) for lit in literals
+                  for a in lit.atom.args}
+        hp = household.scoped_to_task(hp, named)
     return GroundedTask(hp, tuple(terminal), tuple(action_goals), tuple(entry_goals), tuple(sources), tuple(notes))
 
 

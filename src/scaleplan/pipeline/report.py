@@ -34,7 +34,8 @@ def outcome_json(outcome: PlanOutcome) -> dict[str, Any]:
                       "depends_on": list(s.depends_on)} for s in outcome.subtasks],
         "allocation": None if outcome.allocation is None else {
             "assignment": {k: list(v.robots) for k, v in sorted(outcome.allocation.assignment.items())},
-            "makespan_estimate": outcome.allocation.makespan, "exact": outcome.allocation.exact},
+            "makespan_estimate": outcome.allocation.makespan, "exact": outcome.allocation.exact,
+            "lower_bound": outcome.allocation.lower_bound, "gap": round(outcome.allocation.gap, 4)},
         "validation": None if outcome.validation is None else {
             "valid": outcome.validation.valid, "message": outcome.validation.message},
         "repairs": [{"subtask": r.subtask, "failure": r.failure, "inserted": [str(a) for a in r.inserted],

@@ -42,7 +42,7 @@ from scaleplan.pipeline.propose import propose_offline
 from scaleplan.pipeline.relevance import GroundedTask, filter_task, ground_proposal, keep_objects, unfiltered
 from scaleplan.pipeline.repair import repair, validate
 from scaleplan.pipeline.request import Filtering, PlanRequest
-from scaleplan.pipeline.subplans import State, solve_subtask
+from scaleplan.pipeline.subplans import State, SubtaskSolver
 from scaleplan.planners.grounding import GroundAction
 from scaleplan.robots import Team, parse_team
 from scaleplan.scoring.metrics import score_task
@@ -123,7 +123,8 @@ def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
     # filter
     try:
         grounded = run.timed(Stage.FILTER, lambda: ground_proposal(proposal, scene, team,
-                                                                    force_action=request.force_action))
+                                                                    force_action=request.force_action,
+                                                                    scoped=offline))
     except InputError as exc:
         return run.fail(Stage.FILTER, str(exc)), _calls(artefacts, log)
     run.update(notes=(*proposal.notes, *grounded.notes))
@@ -137,9 +138,13 @@ def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
     # decompose, allocate
     hp = grounded.hp
     if offline:
+        # one grounding of the filtered problem serves every subtask, robot and pair (robots masked)
+        solver = SubtaskSolver(filtered.domain, filtered.problem, [hp.pddl_names[r.name] for r in team],
+                               planner=request.planner, timeout=request.planner_timeout)
         try:
             subtasks, options = run.timed(Stage.DECOMPOSE, lambda: decompose_offline(
-                grounded, proposal, filtered, team, planner=request.planner, timeout=request.planner_timeout))
+                grounded, proposal, filtered, team, planner=request.planner, timeout=request.planner_timeout,
+                solver=solver))
         except InputError as exc:
             return run.fail(Stage.DECOMPOSE, str(exc)), _calls(artefacts, log)
         run.update(subtasks=subtasks)
@@ -148,7 +153,7 @@ def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
             return run.fail(Stage.DECOMPOSE, "no robot or pair of robots can do " + "; ".join(stuck)), \
                 _calls(artefacts, log)
         choices = {s.id: options[s.id].options() for s in subtasks}
-        produce = _planner_producer(filtered, grounded, request)
+        produce = _planner_producer(grounded, solver)
     else:
         assert model is not None
         made = run.timed(Stage.DECOMPOSE, lambda: _model_subtasks(request, model, log, proposal, filtered, grounded,
@@ -266,15 +271,12 @@ def _model_subtasks(request: PlanRequest, model: ChatModel, log: CallLog, propos
     return subtasks, allocated
 
 
-def _planner_producer(filtered: FilteredProblem, grounded: GroundedTask, request: PlanRequest
+def _planner_producer(grounded: GroundedTask, solver: SubtaskSolver
                       ) -> Callable[[Subtask, tuple[str, ...], State], tuple[GroundAction, ...] | str]:
     hp = grounded.hp
-    team = sorted(o.name for o in filtered.problem.objects if o.type == "robot")
 
     def produce(subtask: Subtask, robots: tuple[str, ...], state: State) -> tuple[GroundAction, ...] | str:
-        chosen = [hp.pddl_names[r] for r in robots]
-        result = solve_subtask(filtered.domain, filtered.problem, state, chosen, team, subtask.goal,
-                               planner=request.planner, timeout=request.planner_timeout)
+        result = solver.solve(state, [hp.pddl_names[r] for r in robots], subtask.goal)
         return result.plan if result.solved else result.message
 
     return produce

@@ -7,16 +7,25 @@ Plans therefore only ever name the chosen robots.
 
 States are frozensets of ground atoms over the full problem; an action's effects come
 from instantiating its schema (no grounding of the whole problem is needed).
+
+A job solves many subtasks on one filtered problem (every robot, every pair, every
+subtask). :class:`SubtaskSolver` grounds that problem once and, for the built-in
+planners, answers each call by *masking*: the operators of robots not chosen are
+left out, the initial state and goal are the call's. That is the same task the
+regrounded restricted problem gives (its operators are a subset reachable from the
+same state, and every masked-in extra is unreachable from it), without the grounding.
 """
 
 from __future__ import annotations
 
+import time
 from collections.abc import Collection, Iterable, Sequence
 
-from scaleplan.errors import InputError
+from scaleplan.errors import InputError, PlanningTimeoutError
 from scaleplan.pddl.model import Atom, Domain, Literal, Problem
-from scaleplan.planners.grounding import GroundAction, substitute
-from scaleplan.planners.registry import PLANNERS, PlanResult
+from scaleplan.planners.grounding import GroundAction, GroundTask, ground, split_goal, static_predicates, substitute
+from scaleplan.planners.registry import PLANNERS, PlanResult, PlanStatus
+from scaleplan.planners.search import BuiltinPlanner, search
 
 State = frozenset[Atom]
 
@@ -63,3 +72,64 @@ def solve_subtask(domain: Domain, problem: Problem, state: State, robots: Collec
         raise InputError(f"unknown planner {planner!r}; choose one of {', '.join(sorted(PLANNERS))}")
     sub = restricted_problem(problem, state, robots, all_robots, goal)
     return PLANNERS[planner].solve(domain, sub, timeout=timeout)
+
+
+class SubtaskSolver:
+    """:func:`solve_subtask` for many calls on one problem, grounded once (see the module docstring).
+
+    Planners other than the built-in ones (Fast Downward) get the restricted problem, as before.
+    """
+
+    def __init__(self, domain: Domain, problem: Problem, all_robots: Collection[str], *,
+                 planner: str = "builtin", timeout: float = 30.0) -> None:
+        if planner not in PLANNERS:
+            raise InputError(f"unknown planner {planner!r}; choose one of {', '.join(sorted(PLANNERS))}")
+        self.domain = domain
+        self.problem = problem
+        self.all_robots = frozenset(all_robots)
+        self.planner = planner
+        self.timeout = timeout
+        self._task: GroundTask | None = None
+        self._reached: frozenset[Atom] = frozenset()
+        self._static = static_predicates(domain)
+        self._by_robots: dict[frozenset[str], tuple[int, ...]] = {}
+        self._robots_of: tuple[frozenset[str], ...] = ()
+
+    def _grounded(self, deadline: float) -> GroundTask:
+        if self._task is None:
+            task = ground(self.domain, self.problem, deadline=deadline)
+            reached = set(task.init)
+            for op in task.operators:
+                reached |= op.add
+            self._task, self._reached = task, frozenset(reached)
+            self._robots_of = tuple(frozenset(a for a in op.action.args if a in self.all_robots)
+                                    for op in task.operators)
+        return self._task
+
+    def solve(self, state: State, robots: Collection[str], goal: Sequence[Literal]) -> PlanResult:
+        engine = PLANNERS[self.planner]
+        if not isinstance(engine, BuiltinPlanner):
+            return solve_subtask(self.domain, self.problem, state, robots, self.all_robots, goal,
+                                 planner=self.planner, timeout=self.timeout)
+        start = time.monotonic()
+        deadline = start + self.timeout
+        try:
+            full = self._grounded(deadline)
+            chosen = frozenset(robots)
+            ops = self._by_robots.get(chosen)
+            if ops is None:
+                ops = tuple(i for i, used in enumerate(self._robots_of) if used <= chosen)
+                self._by_robots[chosen] = ops
+            pos, neg, impossible = split_goal(tuple(goal), full.init, self._reached, self._static)
+            task = GroundTask(frozenset(state), pos, neg, tuple(full.operators[i] for i in ops), impossible)
+            plan, expanded = search(task, algorithm=engine.algorithm, deadline=deadline)
+        except PlanningTimeoutError as exc:
+            return PlanResult(PlanStatus.TIMEOUT, (), f"{exc} ({self.timeout:g} s)", time.monotonic() - start)
+        seconds = time.monotonic() - start
+        size = f"{len(task.operators)} ground actions, {expanded} states expanded"
+        if plan is not None:
+            return PlanResult(PlanStatus.SOLVED, plan, f"plan of {len(plan)} actions ({size})", seconds)
+        if impossible:
+            return PlanResult(PlanStatus.UNSOLVABLE, (), f"no action can make {', '.join(map(str, impossible))} true",
+                              seconds)
+        return PlanResult(PlanStatus.UNSOLVABLE, (), f"no plan exists: search space exhausted ({size})", seconds)

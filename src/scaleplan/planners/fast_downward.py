@@ -25,6 +25,7 @@ from pathlib import Path
 from scaleplan.pddl.model import Domain, Problem
 from scaleplan.pddl.write import domain_to_pddl, problem_to_pddl
 from scaleplan.planners.grounding import GroundAction
+from scaleplan.planners.reachability import supported_schemas
 from scaleplan.planners.result import PlanResult, PlanStatus
 
 _UNSOLVABLE = {10: "the translator proved the task unsolvable", 11: "search proved the task unsolvable",
@@ -134,7 +135,7 @@ class FastDownwardPlanner:
 
     def solve(self, domain: Domain, problem: Problem, *, timeout: float = 60.0) -> PlanResult:
         start = time.monotonic()
-        domain_text, problem_text = domain_to_pddl(domain), problem_to_pddl(problem)
+        domain_text, problem_text = domain_to_pddl(supported_schemas(domain, problem)), problem_to_pddl(problem)
         remaining = max(timeout - (time.monotonic() - start), 0.01)
         result = run_fast_downward(domain_text, problem_text, driver_options=self.driver_options,
                                    search_options=self.search_options, timeout=remaining)

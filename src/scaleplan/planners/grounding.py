@@ -30,7 +30,8 @@ from operator import itemgetter
 from scaleplan.pddl.model import EQUALITY, ActionSchema, Atom, Domain, Literal, Problem
 from scaleplan.planners.reachability import objects_of, reachable_bindings, static_predicates, substitute, terms_of
 
-__all__ = ["GroundAction", "GroundTask", "Operator", "ground", "objects_of", "static_predicates", "substitute"]
+__all__ = ["GroundAction", "GroundTask", "Operator", "ground", "objects_of", "split_goal", "static_predicates",
+           "substitute"]
 
 
 @dataclass(frozen=True, order=True)
@@ -138,10 +139,18 @@ def ground(domain: Domain, problem: Problem, *, deadline: float | None = None) -
         operators.extend(instantiate(args) for args in sorted(found[schema.name]))
     operators.sort(key=lambda op: op.action)
 
+    goal_pos, goal_neg, impossible = split_goal(problem.goal, init, reached, static)
+    return GroundTask(init, goal_pos, goal_neg, tuple(operators), impossible)
+
+
+def split_goal(goal: tuple[Literal, ...], init: frozenset[Atom], reached: set[Atom] | frozenset[Atom],
+               static: frozenset[str]) -> tuple[frozenset[Atom], frozenset[Atom], tuple[Literal, ...]]:
+    """(positive fluent goal atoms, negative ones, literals no plan can make true) of ``goal``, given the
+    relaxed-reachable atoms ``reached`` and the ``static`` predicates (static goals are decided by ``init``)."""
     goal_pos: set[Atom] = set()
     goal_neg: set[Atom] = set()
     impossible: list[Literal] = []
-    for lit in problem.goal:
+    for lit in goal:
         atom = lit.atom
         if atom.predicate == EQUALITY:
             if (atom.args[0] == atom.args[1]) != lit.positive:
@@ -156,7 +165,7 @@ def ground(domain: Domain, problem: Problem, *, deadline: float | None = None) -
                 impossible.append(lit)
         elif atom in reached:
             goal_neg.add(atom)
-    return GroundTask(init, frozenset(goal_pos), frozenset(goal_neg), tuple(operators), tuple(impossible))
+    return frozenset(goal_pos), frozenset(goal_neg), tuple(impossible)
 
 
 def _args_getter(terms: tuple[int | str, ...]) -> Callable[[tuple[str, ...]], tuple[str, ...]]:

@@ -50,6 +50,29 @@ def static_predicates(domain: Domain) -> frozenset[str]:
     return frozenset(p.name for p in domain.predicates if p.name not in changed)
 
 
+def supported_schemas(domain: Domain, problem: Problem) -> Domain:
+    """``domain`` without the schemas that can never apply in ``problem``: a positive precondition on a
+    static predicate with no initial atom (repeated, as a removed schema may leave a predicate static).
+
+    Fast Downward synthesises invariants from the lifted schemas, reachable or not: a joint-lift schema
+    that no object needs still costs it every mutex group. Plans are unchanged: the removed schemas have
+    no ground instance.
+    """
+    present = {a.predicate for a in problem.init}
+    actions = domain.actions
+    while True:
+        changed = {a.predicate for s in actions for a in (*s.add_effects, *s.del_effects)}
+        kept = tuple(s for s in actions if all(
+            lit.atom.predicate in present or lit.atom.predicate in changed or lit.atom.predicate == EQUALITY
+            for lit in s.preconditions if lit.positive))
+        if len(kept) == len(actions):
+            break
+        actions = kept
+    if len(actions) == len(domain.actions):
+        return domain
+    return Domain(domain.name, domain.requirements, domain.types, domain.constants, domain.predicates, actions)
+
+
 def terms_of(atom: Atom, position: dict[str, int]) -> tuple[Term, ...]:
     return tuple(position[a] if a.startswith("?") else a for a in atom.args)
 
