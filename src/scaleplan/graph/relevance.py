@@ -23,7 +23,8 @@ _OBJECTS = "?objects"  # a read of the relevant-object set (no predicate is call
 
 def bind(atom: Atom, binding: dict[str, str]) -> Atom:
     """``atom`` with the variables in ``binding`` replaced."""
-    return Atom(atom.predicate, tuple(binding.get(a, a) for a in atom.args))
+    get = binding.get
+    return Atom(atom.predicate, tuple([get(a, a) for a in atom.args]))
 
 
 class InitIndex:
@@ -103,6 +104,7 @@ class Relevance:
                 self.deleters[atom.predicate].append((schema, atom))
         self._of_type: dict[str, tuple[str, ...]] = {}
         self._is_sub: dict[tuple[str, str], bool] = {}
+        self._static_ok: dict[tuple[object, ...], dict[str, bool]] = {}
         self.actions: dict[tuple[str, tuple[str, ...]], ActionSchema] = {}
         self.objects: set[str] = set()
         self.needed_pos: set[Atom] = set()
@@ -227,8 +229,14 @@ class Relevance:
             else:
                 waiting = True  # used once its other parameters are bound
 
-        def static_ok(obj: str) -> bool:
-            return self.is_subtype(obj, param.type) and all(self.index.matching(bind(s, {var: obj})) for s in statics)
+        memo = self._static_ok.setdefault((param.type, var, tuple(statics)), {})
+
+        def static_ok(obj: str) -> bool:  # memoised: the same statics are checked for the same objects often
+            found = memo.get(obj)
+            if found is None:
+                found = memo[obj] = self.is_subtype(obj, param.type) and all(
+                    self.index.matching(bind(s, {var: obj})) for s in statics)
+            return found
 
         if fluents:
             # Union, not intersection: one precondition may hold initially while another (at ?r ?p) is

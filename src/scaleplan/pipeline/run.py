@@ -92,13 +92,15 @@ def _team(request: PlanRequest) -> Team:
 
 
 def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
-                     simulator: Simulator | None = None) -> tuple[PlanOutcome, Artefacts]:
+                     simulator: Simulator | None = None, proposal: Proposal | None = None
+                     ) -> tuple[PlanOutcome, Artefacts]:
     """Plan (and, if asked, execute and score) one instruction.
 
     Bad input (unknown scene, robots, planner) raises an InputError; a model server that
     cannot be reached raises a ModelError; everything else that fails is a recorded
     :class:`StageFailure` in the outcome. ``model`` and ``simulator`` override the
-    request's ``llm`` and ``sim`` (tests, benchmarks).
+    request's ``llm`` and ``sim`` (tests, benchmarks); a given ``proposal`` replaces the propose
+    stage (benchmarks that scale the number of goals).
     """
     scene = _scene(request)
     team = _team(request)
@@ -112,9 +114,11 @@ def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
     artefacts: Artefacts = {}
 
     # propose
-    proposal = run.timed(Stage.PROPOSE, lambda: _propose(request, scene, domain, model, log))
-    if isinstance(proposal, StageFailure):
-        return run.fail(proposal.stage, proposal.message), _calls(artefacts, log)
+    if proposal is None:
+        proposed = run.timed(Stage.PROPOSE, lambda: _propose(request, scene, domain, model, log))
+        if isinstance(proposed, StageFailure):
+            return run.fail(proposed.stage, proposed.message), _calls(artefacts, log)
+        proposal = proposed
     run.update(proposal=proposal, notes=proposal.notes)
     if not proposal.terminal_actions and not proposal.goals:
         unknown = f" (not understood: {', '.join(proposal.ungrounded)})" if proposal.ungrounded else ""

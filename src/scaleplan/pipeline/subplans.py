@@ -20,12 +20,14 @@ from __future__ import annotations
 
 import time
 from collections.abc import Collection, Iterable, Sequence
+from dataclasses import replace
 
 from scaleplan.errors import InputError, PlanningTimeoutError
 from scaleplan.pddl.model import Atom, Domain, Literal, Problem
 from scaleplan.planners.grounding import GroundAction, GroundTask, ground, split_goal, static_predicates, substitute
+from scaleplan.planners.heuristics import BitTask, SuccessorGenerator
 from scaleplan.planners.registry import PLANNERS, PlanResult, PlanStatus
-from scaleplan.planners.search import BuiltinPlanner, search
+from scaleplan.planners.search import BuiltinPlanner, search_bits
 
 State = frozenset[Atom]
 
@@ -92,7 +94,7 @@ class SubtaskSolver:
         self._task: GroundTask | None = None
         self._reached: frozenset[Atom] = frozenset()
         self._static = static_predicates(domain)
-        self._by_robots: dict[frozenset[str], tuple[int, ...]] = {}
+        self._by_robots: dict[frozenset[str], tuple[BitTask, SuccessorGenerator]] = {}
         self._robots_of: tuple[frozenset[str], ...] = ()
 
     def _grounded(self, deadline: float) -> GroundTask:
@@ -116,20 +118,38 @@ class SubtaskSolver:
         try:
             full = self._grounded(deadline)
             chosen = frozenset(robots)
-            ops = self._by_robots.get(chosen)
-            if ops is None:
-                ops = tuple(i for i, used in enumerate(self._robots_of) if used <= chosen)
-                self._by_robots[chosen] = ops
+            encoded = self._by_robots.get(chosen)
+            if encoded is None:  # one encoding per set of robots; each call brings its own state and goal
+                ops = tuple(op for op, used in zip(full.operators, self._robots_of, strict=True) if used <= chosen)
+                bits = BitTask.encode(GroundTask(full.init, frozenset(), frozenset(), ops))
+                encoded = self._by_robots[chosen] = (bits, SuccessorGenerator(bits))
+            bits, successors = encoded
             pos, neg, impossible = split_goal(tuple(goal), full.init, self._reached, self._static)
-            task = GroundTask(frozenset(state), pos, neg, tuple(full.operators[i] for i in ops), impossible)
-            plan, expanded = search(task, algorithm=engine.algorithm, deadline=deadline)
+            index = {atom: i for i, atom in enumerate(bits.fluents)}
+            # A goal atom no operator touches keeps its value from the state: met, or never met.
+            unmet = [a for a in pos if a not in index and a not in state]
+            unmet += [a for a in neg if a not in index and a in state]
+            task_bits = replace(bits, init=_mask(index[a] for a in state if a in index),
+                                goal_pos=_mask(index[a] for a in pos if a in index),
+                                goal_neg=_mask(index[a] for a in neg if a in index))
+            plan, expanded = (None, 0) if impossible or unmet else search_bits(
+                task_bits, algorithm=engine.algorithm, successors=successors, deadline=deadline)
         except PlanningTimeoutError as exc:
             return PlanResult(PlanStatus.TIMEOUT, (), f"{exc} ({self.timeout:g} s)", time.monotonic() - start)
         seconds = time.monotonic() - start
-        size = f"{len(task.operators)} ground actions, {expanded} states expanded"
+        size = f"{len(bits.actions)} ground actions, {expanded} states expanded"
         if plan is not None:
             return PlanResult(PlanStatus.SOLVED, plan, f"plan of {len(plan)} actions ({size})", seconds)
+        impossible += tuple(Literal(a) for a in unmet if a in pos)
+        impossible += tuple(Literal(a, positive=False) for a in unmet if a in neg)
         if impossible:
             return PlanResult(PlanStatus.UNSOLVABLE, (), f"no action can make {', '.join(map(str, impossible))} true",
                               seconds)
         return PlanResult(PlanStatus.UNSOLVABLE, (), f"no plan exists: search space exhausted ({size})", seconds)
+
+
+def _mask(indices: Iterable[int]) -> int:
+    m = 0
+    for i in indices:
+        m |= 1 << i
+    return m
