@@ -16,7 +16,9 @@
 3. Team size (the same scene, 4 goals; teams of the default team's three robot kinds, repeated).
 
 Beside each table: the growth exponent k of a least-squares fit time ~ x^k over its rows.
-Medians over ``--repeats`` runs (Fast Downward: one run per size); the machine is noisy, read ratios.
+Times are CPU seconds (the clutter table; Fast Downward's are its translator's and search's), which a
+loaded machine does not inflate; the goals and teams tables give the pipeline's per-stage wall times and
+the total in both. Medians over ``--repeats`` runs (Fast Downward: one run per size).
 """
 
 from __future__ import annotations
@@ -63,13 +65,15 @@ _FD_WRAPPER = """
 import resource, subprocess, sys
 proc = subprocess.run(sys.argv[1:], capture_output=True, text=True)
 sys.stdout.write(proc.stdout)
-sys.stderr.write(f"@@ exit {proc.returncode} maxrss_kb {resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss}\\n")
+usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+sys.stderr.write(f"@@ exit {proc.returncode} maxrss_kb {usage.ru_maxrss} cpu_s {usage.ru_utime + usage.ru_stime}\\n")
 """
 
 
 @dataclass(frozen=True)
 class FDRun:
     seconds: float
+    """CPU seconds of the driver's translator and search (wall seconds when it timed out)."""
     solved: bool
     operators: int | None
     peak_mb: float | None
@@ -77,7 +81,7 @@ class FDRun:
 
     def cell(self, timeout: float) -> str:
         if self.timed_out:
-            return f"> {timeout:g} s"
+            return f"> {timeout:g} s wall"
         return f"{self.seconds:.2f} s" if self.solved else "no plan"
 
 
@@ -103,8 +107,9 @@ def run_fd(domain: Domain, problem: Problem, timeout: float) -> FDRun:
         seconds = time.perf_counter() - start
         solved = Path(tmp, "sas_plan").is_file()
     ops = re.search(r"Translator operators: (\d+)", out)
-    rss = re.search(r"maxrss_kb (\d+)", err)
-    return FDRun(seconds, solved, int(ops.group(1)) if ops else None, int(rss.group(1)) / 1024 if rss else None)
+    rss = re.search(r"maxrss_kb (\d+) cpu_s ([0-9.]+)", err)
+    cpu = float(rss.group(2)) if rss else seconds
+    return FDRun(cpu, solved, int(ops.group(1)) if ops else None, int(rss.group(1)) / 1024 if rss else None)
 
 
 def fit_exponent(xs: Sequence[float], ys: Sequence[float]) -> float | None:
@@ -121,6 +126,18 @@ def fit_exponent(xs: Sequence[float], ys: Sequence[float]) -> float | None:
 def _exponent(label: str, xs: Sequence[float], ys: Sequence[float]) -> str:
     k = fit_exponent(xs, ys)
     return f"  fitted exponent, {label}: " + ("n/a" if k is None else f"{k:.2f}")
+
+
+def _linear(xs: Sequence[float], ys: Sequence[float]) -> str:
+    """``a + b N`` by least squares, with R² (a linear count has R² near 1)."""
+    mx, my = statistics.fmean(xs), statistics.fmean(ys)
+    sxx = sum((x - mx) ** 2 for x in xs)
+    b = sum((x - mx) * (y - my) for x, y in zip(xs, ys, strict=True)) / sxx
+    a = my - b * mx
+    total = sum((y - my) ** 2 for y in ys)
+    residual = sum((y - a - b * x) ** 2 for x, y in zip(xs, ys, strict=True))
+    r2 = 1 - residual / total if total else 1.0
+    return f"{a:.0f} + {b:.1f} N (R² = {r2:.4f})"
 
 
 def _median(values: Sequence[float]) -> float:
@@ -142,17 +159,17 @@ def _ours_on_clutter(n: int, repeats: int) -> dict[str, object]:
     actions = TerminalAction.parse_many("PutObject(Apple, Fridge)")
     builds, filters, plans = [], [], []
     for _ in range(repeats):
-        start = time.perf_counter()
+        start = time.process_time()
         hp = problem_from_scene(scene, DEFAULT_TEAM)
         terminal = [ground_terminal_action(hp, scene, a) for a in actions]
         hp = with_goal(hp, goal_for(hp, terminal))
         named = {a for t in terminal for a in t.args} | {a for lit in hp.problem.goal for a in lit.atom.args}
         hp = scoped_to_task(hp, named)
-        built = time.perf_counter()
+        built = time.process_time()
         filtered = filter_problem(domain, hp.problem, terminal, hp.problem.goal)
-        done_filter = time.perf_counter()
+        done_filter = time.process_time()
         result = PLANNERS["builtin"].solve(filtered.domain, filtered.problem, timeout=120)
-        done = time.perf_counter()
+        done = time.process_time()
         builds.append(built - start)
         filters.append(done_filter - built)
         plans.append(done - done_filter)
@@ -207,13 +224,15 @@ def clutter_table(sizes: Sequence[int], repeats: int, fd_timeout: float, fd_max_
               f"{(f'{fd_full.peak_mb:.0f}' if fd_full and fd_full.peak_mb else ''):>7} {ratio:>12}  "
               f"{'yes' if ours['valid'] and fd_filtered.solved else 'NO'}")
         sys.stdout.flush()
-    objects = [r[1] for r in rows]
-    print(_exponent("build time in |O|", objects, [r[2] for r in rows]))
-    print(_exponent("ours (filter + ground + plan) in |O|", objects, [r[3] for r in rows]))
-    fd_rows = [r for r in rows if r[5] is not None and not r[5].timed_out]
-    print(_exponent("FD full time in |O|", [r[1] for r in fd_rows], [r[5].seconds for r in fd_rows]))  # type: ignore[union-attr]
-    print(_exponent("FD full operators in |O|", [r[1] for r in fd_rows],
-                    [float(r[5].operators or 0) for r in fd_rows]))  # type: ignore[union-attr]
+    grown = [r for r in rows if r[0] > 0]  # the growth in clutter: rows with N > 0, x = |O|
+    objects = [r[1] for r in grown]
+    print(_exponent("build time in |O| (N > 0)", objects, [r[2] for r in grown]))
+    print(_exponent("ours (filter + ground + plan) in |O| (N > 0)", objects, [r[3] for r in grown]))
+    fd_rows = [(r[0], r[1], r[5]) for r in grown if r[5] is not None and not r[5].timed_out]
+    print(_exponent("FD full time in |O| (N > 0)", [r[1] for r in fd_rows], [r[2].seconds for r in fd_rows]))
+    counted = [(r[0], r[5].operators) for r in rows if r[5] is not None and r[5].operators]
+    if len(counted) >= 2:
+        print("  FD full operators: " + _linear([float(n) for n, _ in counted], [float(o) for _, o in counted]))
 
 
 # ---------------------------------------------------------------- 2. goals and 3. teams
@@ -254,16 +273,18 @@ def _pipeline(g: int, team_size: int, repeats: int, clutter: int) -> dict[str, o
     scene = goal_scene(clutter)
     request = PlanRequest(f"{g} put goals", scene=scene, robots=team_of(team_size))
     runs = []
+    cpu = []
     for _ in range(repeats):
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         outcome, _ = plan_instruction(request, proposal=goal_proposal(g))
         runs.append((time.perf_counter() - start, outcome))
+        cpu.append(time.process_time() - start_cpu)
     outcome = runs[-1][1]
     if outcome.failure is not None or outcome.allocation is None:
         raise SystemExit(f"g={g}, team {team_size}: {outcome.failure}")
     stage = {s: _median([o.seconds.get(s, 0.0) for _, o in runs]) for s in STAGES}
     a = outcome.allocation
-    return {"total": _median([t for t, _ in runs]), "stages": stage, "makespan": a.makespan,
+    return {"total": _median([t for t, _ in runs]), "cpu": _median(cpu), "stages": stage, "makespan": a.makespan,
             "lower_bound": a.lower_bound, "gap": a.gap, "exact": a.exact,
             "valid": bool(outcome.validation and outcome.validation.valid),
             "kept": len(outcome.filtered.relevant_objects) if outcome.filtered else 0, "peak_mb": _peak_mb()}
@@ -272,20 +293,21 @@ def _pipeline(g: int, team_size: int, repeats: int, clutter: int) -> dict[str, o
 def stage_table(title: str, label: str, values: Sequence[int], run: Callable[[int], dict[str, object]]) -> None:
     print(f"\n{title}")
     header = (f"{label:>5} {'kept':>5} " + " ".join(f"{s + ' ms':>12}" for s in STAGES)
-              + f" {'total ms':>9} {'makespan':>8} {'bound':>6} {'gap':>6} {'exact':>5} {'MB':>5}  valid")
+              + f" {'total ms':>9} {'CPU ms':>8} {'makespan':>8} {'bound':>6} {'gap':>6} {'exact':>5} {'MB':>5}  valid")
     print(header)
     print("-" * len(header))
     totals = []
     for value in values:
         r = run(value)
         stages: dict[str, float] = r["stages"]  # type: ignore[assignment]
-        totals.append(float(r["total"]))  # type: ignore[arg-type]
+        totals.append(float(r["cpu"]))  # type: ignore[arg-type]
         print(f"{value:>5} {r['kept']:>5} " + " ".join(f"{stages[s] * 1e3:>12.1f}" for s in STAGES)
-              + f" {float(r['total']) * 1e3:>9.1f} {r['makespan']:>8} {r['lower_bound']:>6} "  # type: ignore[arg-type]
+              + f" {float(r['total']) * 1e3:>9.1f} {float(r['cpu']) * 1e3:>8.1f} "  # type: ignore[arg-type]
+              f"{r['makespan']:>8} {r['lower_bound']:>6} "
               f"{float(r['gap']):>6.1%} {'yes' if r['exact'] else 'no':>5} {float(r['peak_mb']):>5.0f}  "  # type: ignore[arg-type]
               f"{'yes' if r['valid'] else 'NO'}")
         sys.stdout.flush()
-    print(_exponent(f"total time in {label}", [float(v) for v in values], totals))
+    print(_exponent(f"total CPU time in {label}", [float(v) for v in values], totals))
 
 
 def main(argv: list[str] | None = None) -> int:

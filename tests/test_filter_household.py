@@ -204,3 +204,21 @@ def test_interchangeable_tools_are_fetched_once() -> None:
     result = PLANNER.solve(f.domain, f.problem, timeout=60)
     assert result.status is PlanStatus.SOLVED
     assert validate_plan(DOMAIN, _with_goal(hp.problem, goal), result.plan).valid
+
+
+def test_interchangeable_robots_need_the_same_objects_and_actions() -> None:
+    """Repeating the team's robot kinds adds the new robots and nothing else (the filter searches one robot of
+    each group of interchangeable robots; a symmetry of the problem says the others need the same)."""
+    scene = load_scene("kitchen")
+    terminal_text = "PutObject(Apple, Fridge); SliceObject(Tomato)"
+    results = []
+    for size in (3, 9):
+        team = tuple(Robot(f"robot{i + 1}", DEFAULT_TEAM[i % 3].skills, DEFAULT_TEAM[i % 3].mass_capacity)
+                     for i in range(size))
+        hp = problem_from_scene(scene, team)
+        terminal = [ground_terminal_action(hp, scene, a) for a in TerminalAction.parse_many(terminal_text)]
+        results.append(filter_problem(DOMAIN, hp.problem, terminal, goal_for(hp, terminal)))
+    small, large = results
+    extra = {f"robot{i}" for i in range(4, 10)}
+    assert set(large.relevant_objects) == set(small.relevant_objects) | extra
+    assert large.kept_actions == small.kept_actions

@@ -171,9 +171,10 @@ def filter_problem(
         for arg in lit.atom.args:
             if arg not in relevance.types:
                 raise UnknownObjectError(f"goal {lit}: {arg} is not an object of the problem")
+    hidden = _interchangeable_actors(relevance, seeds, goal_literals)
     relevance.close(seeds, goal_literals)
     kept = relevance.reachable()
-    objects = {a for _, args in kept for a in args if a not in relevance.constants}
+    objects = {a for _, args in kept for a in args if a not in relevance.constants} | hidden
     objects.update(a for lit in goal_literals for a in lit.atom.args if a not in relevance.constants)
     for _, binding in seeds:
         objects.update(v for v in binding.values() if v not in relevance.constants)
@@ -181,6 +182,23 @@ def filter_problem(
     graph = action_graph(domain)
     graph_actions = graph.backward_closure(tuple(sorted({s.name for s, _ in seeds})))
     return _restrict(domain, problem, relevance.index, kept_names, objects, goal_literals, graph_actions)
+
+
+def _interchangeable_actors(relevance: Relevance, seeds: Sequence[tuple[ActionSchema, dict[str, str]]],
+                            goal: Sequence[Literal]) -> set[str]:
+    """Open actors (robots) that are interchangeable with another one, hidden from the search (speed only).
+
+    Robots whose initial atoms are the same up to their name (and that no atom, goal or terminal action
+    singles out) are swapped by a symmetry of the problem, so they need the same objects and actions: the
+    closure runs with one of each group and the others are added to the result. A team of a hundred robots of
+    three kinds costs three robots' closure.
+    """
+    actor_types = {s.parameters[0].type for s, binding in seeds if s.parameters and s.parameters[0].name not in binding}
+    named = {v for _, binding in seeds for v in binding.values()} | {a for lit in goal for a in lit.atom.args}
+    actors = [o for t in sorted(actor_types) for o in relevance.of_type(t) if o not in named]
+    hidden = set(actors) - set(relevance.representatives(actors))
+    relevance.hide(hidden)
+    return hidden
 
 
 def _restrict(

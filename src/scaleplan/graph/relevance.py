@@ -135,6 +135,12 @@ class Relevance:
             self._of_type[type_name] = found
         return found
 
+    def hide(self, names: set[str]) -> None:
+        """Leave ``names`` out of every candidate set (candidates are drawn from known objects only)."""
+        for name in names:
+            del self.types[name]
+        self._of_type.clear()
+
     # --- the closure ---
     def add_action(self, schema: ActionSchema, binding: dict[str, str]) -> None:
         args = tuple(binding[p.name] for p in schema.parameters)
