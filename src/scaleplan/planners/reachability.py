@@ -52,7 +52,8 @@ def static_predicates(domain: Domain) -> frozenset[str]:
 
 def supported_schemas(domain: Domain, problem: Problem) -> Domain:
     """``domain`` without the schemas that can never apply in ``problem``: a positive precondition on a
-    static predicate with no initial atom (repeated, as a removed schema may leave a predicate static).
+    predicate with no initial atom that no remaining schema adds (repeated, as a removed schema may have been
+    the only one adding it).
 
     Fast Downward synthesises invariants from the lifted schemas, reachable or not: a joint-lift schema
     that no object needs still costs it every mutex group. Plans are unchanged: the removed schemas have
@@ -61,9 +62,9 @@ def supported_schemas(domain: Domain, problem: Problem) -> Domain:
     present = {a.predicate for a in problem.init}
     actions = domain.actions
     while True:
-        changed = {a.predicate for s in actions for a in (*s.add_effects, *s.del_effects)}
+        added = {a.predicate for s in actions for a in s.add_effects}
         kept = tuple(s for s in actions if all(
-            lit.atom.predicate in present or lit.atom.predicate in changed or lit.atom.predicate == EQUALITY
+            lit.atom.predicate in present or lit.atom.predicate in added or lit.atom.predicate == EQUALITY
             for lit in s.preconditions if lit.positive))
         if len(kept) == len(actions):
             break
