@@ -11,23 +11,31 @@ from instantiating its schema (no grounding of the whole problem is needed).
 A job solves many subtasks on one filtered problem (every robot, every pair, every
 subtask). :class:`SubtaskSolver` grounds that problem once and, for the built-in
 planners, answers each call by *masking*: the operators of robots not chosen are
-left out, the initial state and goal are the call's. That is the same task the
-regrounded restricted problem gives (its operators are a subset reachable from the
-same state, and every masked-in extra is unreachable from it), without the grounding.
+left out, the initial state and goal are the call's, and only the operators
+backward-relevant to the call's goal are searched (each subtask filtered to what it
+needs). Masking gives the task the regrounded restricted problem gives (its operators
+are a subset reachable from the same state, and every masked-in extra is unreachable
+from it), without the grounding; relevance pruning loses no plan.
 """
 
 from __future__ import annotations
 
 import time
 from collections.abc import Collection, Iterable, Sequence
-from dataclasses import replace
 
 from scaleplan.errors import InputError, PlanningTimeoutError
 from scaleplan.pddl.model import Atom, Domain, Literal, Problem
-from scaleplan.planners.grounding import GroundAction, GroundTask, ground, split_goal, static_predicates, substitute
-from scaleplan.planners.heuristics import BitTask, SuccessorGenerator
+from scaleplan.planners.grounding import (
+    GroundAction,
+    GroundTask,
+    Operator,
+    ground,
+    split_goal,
+    static_predicates,
+    substitute,
+)
 from scaleplan.planners.registry import PLANNERS, PlanResult, PlanStatus
-from scaleplan.planners.search import BuiltinPlanner, search_bits
+from scaleplan.planners.search import BuiltinPlanner, search
 
 State = frozenset[Atom]
 
@@ -94,7 +102,8 @@ class SubtaskSolver:
         self._task: GroundTask | None = None
         self._reached: frozenset[Atom] = frozenset()
         self._static = static_predicates(domain)
-        self._by_robots: dict[frozenset[str], tuple[BitTask, SuccessorGenerator]] = {}
+        self._achievers: dict[frozenset[str], tuple[tuple[Operator, ...], dict[Atom, list[int]],
+                                                    dict[Atom, list[int]]]] = {}
         self._robots_of: tuple[frozenset[str], ...] = ()
 
     def _grounded(self, deadline: float) -> GroundTask:
@@ -118,38 +127,55 @@ class SubtaskSolver:
         try:
             full = self._grounded(deadline)
             chosen = frozenset(robots)
-            encoded = self._by_robots.get(chosen)
-            if encoded is None:  # one encoding per set of robots; each call brings its own state and goal
+            achievers = self._achievers.get(chosen)
+            if achievers is None:  # per set of robots: its operators, and which add / delete each atom
                 ops = tuple(op for op, used in zip(full.operators, self._robots_of, strict=True) if used <= chosen)
-                bits = BitTask.encode(GroundTask(full.init, frozenset(), frozenset(), ops))
-                encoded = self._by_robots[chosen] = (bits, SuccessorGenerator(bits))
-            bits, successors = encoded
+                adders: dict[Atom, list[int]] = {}
+                deleters: dict[Atom, list[int]] = {}
+                for i, op in enumerate(ops):
+                    for atom in op.add:
+                        adders.setdefault(atom, []).append(i)
+                    for atom in op.delete:
+                        deleters.setdefault(atom, []).append(i)
+                achievers = self._achievers[chosen] = (ops, adders, deleters)
             pos, neg, impossible = split_goal(tuple(goal), full.init, self._reached, self._static)
-            index = {atom: i for i, atom in enumerate(bits.fluents)}
-            # A goal atom no operator touches keeps its value from the state: met, or never met.
-            unmet = [a for a in pos if a not in index and a not in state]
-            unmet += [a for a in neg if a not in index and a in state]
-            task_bits = replace(bits, init=_mask(index[a] for a in state if a in index),
-                                goal_pos=_mask(index[a] for a in pos if a in index),
-                                goal_neg=_mask(index[a] for a in neg if a in index))
-            plan, expanded = (None, 0) if impossible or unmet else search_bits(
-                task_bits, algorithm=engine.algorithm, successors=successors, deadline=deadline)
+            relevant = _goal_relevant(*achievers, pos, neg)
+            task = GroundTask(frozenset(state), pos, neg, relevant, impossible)
+            plan, expanded = search(task, algorithm=engine.algorithm, deadline=deadline)
         except PlanningTimeoutError as exc:
             return PlanResult(PlanStatus.TIMEOUT, (), f"{exc} ({self.timeout:g} s)", time.monotonic() - start)
         seconds = time.monotonic() - start
-        size = f"{len(bits.actions)} ground actions, {expanded} states expanded"
+        size = f"{len(task.operators)} ground actions, {expanded} states expanded"
         if plan is not None:
             return PlanResult(PlanStatus.SOLVED, plan, f"plan of {len(plan)} actions ({size})", seconds)
-        impossible += tuple(Literal(a) for a in unmet if a in pos)
-        impossible += tuple(Literal(a, positive=False) for a in unmet if a in neg)
         if impossible:
             return PlanResult(PlanStatus.UNSOLVABLE, (), f"no action can make {', '.join(map(str, impossible))} true",
                               seconds)
         return PlanResult(PlanStatus.UNSOLVABLE, (), f"no plan exists: search space exhausted ({size})", seconds)
 
 
-def _mask(indices: Iterable[int]) -> int:
-    m = 0
-    for i in indices:
-        m |= 1 << i
-    return m
+
+def _goal_relevant(ops: tuple[Operator, ...], adders: dict[Atom, list[int]], deleters: dict[Atom, list[int]],
+                   pos: frozenset[Atom], neg: frozenset[Atom]) -> tuple[Operator, ...]:
+    """The operators backward-relevant to a goal: those adding a needed atom or deleting one needed false,
+    where the goal's atoms and the preconditions of relevant operators are needed. Dropping the others loses
+    no plan (taking them out of any plan leaves a plan), and a subtask's search no longer pays for every
+    other subtask's objects."""
+    kept: set[int] = set()
+    need_pos, need_neg = set(pos), set(neg)
+    todo = [(a, True) for a in sorted(pos)] + [(a, False) for a in sorted(neg)]
+    while todo:
+        atom, positive = todo.pop()
+        for i in (adders if positive else deleters).get(atom, ()):
+            if i in kept:
+                continue
+            kept.add(i)
+            for p in ops[i].pre_pos:
+                if p not in need_pos:
+                    need_pos.add(p)
+                    todo.append((p, True))
+            for n in ops[i].pre_neg:
+                if n not in need_neg:
+                    need_neg.add(n)
+                    todo.append((n, False))
+    return tuple(ops[i] for i in sorted(kept))

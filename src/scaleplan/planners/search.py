@@ -46,14 +46,8 @@ def search(task: GroundTask, *, algorithm: SearchName = "gbfs",
     """(a plan or None if none exists, states expanded); raises PlanningTimeoutError at ``deadline``."""
     if task.unreachable_goal:
         return None, 0
-    return search_bits(BitTask.encode(task), algorithm=algorithm, deadline=deadline)
-
-
-def search_bits(bits: BitTask, *, algorithm: SearchName = "gbfs", successors: SuccessorGenerator | None = None,
-                deadline: float | None = None) -> tuple[tuple[GroundAction, ...] | None, int]:
-    """:func:`search` on an encoded task (callers that search one operator set from many states and goals
-    encode it once and pass its successor generator)."""
-    successors = successors or SuccessorGenerator(bits)
+    bits = BitTask.encode(task)
+    successors = SuccessorGenerator(bits)
     relaxed = RelaxedExploration(bits)
     try:
         if algorithm == "astar":
