@@ -20,10 +20,9 @@ from it), without the grounding; relevance pruning loses no plan.
 
 from __future__ import annotations
 
-import time
 from collections.abc import Collection, Iterable, Sequence
 
-from scaleplan.errors import InputError, PlanningTimeoutError
+from scaleplan.errors import InputError
 from scaleplan.pddl.model import Atom, Domain, Literal, Problem
 from scaleplan.planners.grounding import (
     GroundAction,
@@ -34,8 +33,8 @@ from scaleplan.planners.grounding import (
     static_predicates,
     substitute,
 )
-from scaleplan.planners.registry import PLANNERS, PlanResult, PlanStatus
-from scaleplan.planners.search import BuiltinPlanner, search
+from scaleplan.planners.registry import PLANNERS, PlanResult
+from scaleplan.planners.search import BuiltinPlanner
 
 State = frozenset[Atom]
 
@@ -122,37 +121,24 @@ class SubtaskSolver:
         if not isinstance(engine, BuiltinPlanner):
             return solve_subtask(self.domain, self.problem, state, robots, self.all_robots, goal,
                                  planner=self.planner, timeout=self.timeout)
-        start = time.monotonic()
-        deadline = start + self.timeout
-        try:
-            full = self._grounded(deadline)
-            chosen = frozenset(robots)
-            achievers = self._achievers.get(chosen)
-            if achievers is None:  # per set of robots: its operators, and which add / delete each atom
-                ops = tuple(op for op, used in zip(full.operators, self._robots_of, strict=True) if used <= chosen)
-                adders: dict[Atom, list[int]] = {}
-                deleters: dict[Atom, list[int]] = {}
-                for i, op in enumerate(ops):
-                    for atom in op.add:
-                        adders.setdefault(atom, []).append(i)
-                    for atom in op.delete:
-                        deleters.setdefault(atom, []).append(i)
-                achievers = self._achievers[chosen] = (ops, adders, deleters)
-            pos, neg, impossible = split_goal(tuple(goal), full.init, self._reached, self._static)
-            relevant = _goal_relevant(*achievers, pos, neg)
-            task = GroundTask(frozenset(state), pos, neg, relevant, impossible)
-            plan, expanded = search(task, algorithm=engine.algorithm, deadline=deadline)
-        except PlanningTimeoutError as exc:
-            return PlanResult(PlanStatus.TIMEOUT, (), f"{exc} ({self.timeout:g} s)", time.monotonic() - start)
-        seconds = time.monotonic() - start
-        size = f"{len(task.operators)} ground actions, {expanded} states expanded"
-        if plan is not None:
-            return PlanResult(PlanStatus.SOLVED, plan, f"plan of {len(plan)} actions ({size})", seconds)
-        if impossible:
-            return PlanResult(PlanStatus.UNSOLVABLE, (), f"no action can make {', '.join(map(str, impossible))} true",
-                              seconds)
-        return PlanResult(PlanStatus.UNSOLVABLE, (), f"no plan exists: search space exhausted ({size})", seconds)
+        return engine.solve_task(lambda deadline: self._subtask(state, frozenset(robots), goal, deadline),
+                                 timeout=self.timeout)
 
+    def _subtask(self, state: State, chosen: frozenset[str], goal: Sequence[Literal], deadline: float) -> GroundTask:
+        full = self._grounded(deadline)
+        achievers = self._achievers.get(chosen)
+        if achievers is None:  # per set of robots: its operators, and which add / delete each atom
+            ops = tuple(op for op, used in zip(full.operators, self._robots_of, strict=True) if used <= chosen)
+            adders: dict[Atom, list[int]] = {}
+            deleters: dict[Atom, list[int]] = {}
+            for i, op in enumerate(ops):
+                for atom in op.add:
+                    adders.setdefault(atom, []).append(i)
+                for atom in op.delete:
+                    deleters.setdefault(atom, []).append(i)
+            achievers = self._achievers[chosen] = (ops, adders, deleters)
+        pos, neg, impossible = split_goal(tuple(goal), full.init, self._reached, self._static)
+        return GroundTask(frozenset(state), pos, neg, _goal_relevant(*achievers, pos, neg), impossible)
 
 
 def _goal_relevant(ops: tuple[Operator, ...], adders: dict[Atom, list[int]], deleters: dict[Atom, list[int]],

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import heapq
 import time
+from collections.abc import Callable
 from typing import Literal as TypingLiteral
 
 from scaleplan.errors import PlanningTimeoutError
@@ -162,10 +163,14 @@ class BuiltinPlanner:
         return f"BuiltinPlanner({self.algorithm!r})"
 
     def solve(self, domain: Domain, problem: Problem, *, timeout: float = 60.0) -> PlanResult:
+        return self.solve_task(lambda deadline: ground(domain, problem, deadline=deadline), timeout=timeout)
+
+    def solve_task(self, make_task: Callable[[float], GroundTask], *, timeout: float = 60.0) -> PlanResult:
+        """Search the task ``make_task(deadline)`` builds (callers that ground once and mask per call)."""
         start = time.monotonic()
         deadline = start + timeout
         try:
-            task = ground(domain, problem, deadline=deadline)
+            task = make_task(deadline)
             plan, expanded = search(task, algorithm=self.algorithm, deadline=deadline)
         except PlanningTimeoutError as exc:
             return PlanResult(PlanStatus.TIMEOUT, (), f"{exc} ({timeout:g} s)", time.monotonic() - start)
