@@ -11,30 +11,30 @@ from instantiating its schema (no grounding of the whole problem is needed).
 A job solves many subtasks on one filtered problem (every robot, every pair, every
 subtask). :class:`SubtaskSolver` grounds that problem once and, for the built-in
 planners, answers each call by *masking*: the operators of robots not chosen are
-left out, the initial state and goal are the call's, and only the operators
-backward-relevant to the call's goal are searched (each subtask filtered to what it
-needs). Masking gives the task the regrounded restricted problem gives (its operators
-are a subset reachable from the same state, and every masked-in extra is unreachable
-from it), without the grounding; relevance pruning loses no plan.
+left out (the operators of a set of robots are encoded once), the initial state and
+goal are the call's. That is the task the regrounded restricted problem gives (its
+operators are a subset reachable from the same state, and every masked-in extra is
+unreachable from it), without the grounding.
 """
 
 from __future__ import annotations
 
 from collections.abc import Collection, Iterable, Sequence
+from dataclasses import replace
 
 from scaleplan.errors import InputError
 from scaleplan.pddl.model import Atom, Domain, Literal, Problem
 from scaleplan.planners.grounding import (
     GroundAction,
     GroundTask,
-    Operator,
     ground,
     split_goal,
     static_predicates,
     substitute,
 )
+from scaleplan.planners.heuristics import BitTask, SuccessorGenerator
 from scaleplan.planners.registry import PLANNERS, PlanResult
-from scaleplan.planners.search import BuiltinPlanner
+from scaleplan.planners.search import BuiltinPlanner, Searched, search_bits
 
 State = frozenset[Atom]
 
@@ -101,8 +101,7 @@ class SubtaskSolver:
         self._task: GroundTask | None = None
         self._reached: frozenset[Atom] = frozenset()
         self._static = static_predicates(domain)
-        self._achievers: dict[frozenset[str], tuple[tuple[Operator, ...], dict[Atom, list[int]],
-                                                    dict[Atom, list[int]]]] = {}
+        self._by_robots: dict[frozenset[str], tuple[BitTask, SuccessorGenerator]] = {}
         self._robots_of: tuple[frozenset[str], ...] = ()
 
     def _grounded(self, deadline: float) -> GroundTask:
@@ -121,47 +120,34 @@ class SubtaskSolver:
         if not isinstance(engine, BuiltinPlanner):
             return solve_subtask(self.domain, self.problem, state, robots, self.all_robots, goal,
                                  planner=self.planner, timeout=self.timeout)
-        return engine.solve_task(lambda deadline: self._subtask(state, frozenset(robots), goal, deadline),
+        return engine.solve_with(lambda deadline: self._search(engine, state, frozenset(robots), goal, deadline),
                                  timeout=self.timeout)
 
-    def _subtask(self, state: State, chosen: frozenset[str], goal: Sequence[Literal], deadline: float) -> GroundTask:
+    def _search(self, engine: BuiltinPlanner, state: State, chosen: frozenset[str], goal: Sequence[Literal],
+                deadline: float) -> Searched:
         full = self._grounded(deadline)
-        achievers = self._achievers.get(chosen)
-        if achievers is None:  # per set of robots: its operators, and which add / delete each atom
+        encoded = self._by_robots.get(chosen)
+        if encoded is None:  # one encoding per set of robots; each call brings its own state and goal
             ops = tuple(op for op, used in zip(full.operators, self._robots_of, strict=True) if used <= chosen)
-            adders: dict[Atom, list[int]] = {}
-            deleters: dict[Atom, list[int]] = {}
-            for i, op in enumerate(ops):
-                for atom in op.add:
-                    adders.setdefault(atom, []).append(i)
-                for atom in op.delete:
-                    deleters.setdefault(atom, []).append(i)
-            achievers = self._achievers[chosen] = (ops, adders, deleters)
+            bits = BitTask.encode(GroundTask(full.init, frozenset(), frozenset(), ops))
+            encoded = self._by_robots[chosen] = (bits, SuccessorGenerator(bits))
+        bits, successors = encoded
         pos, neg, impossible = split_goal(tuple(goal), full.init, self._reached, self._static)
-        return GroundTask(frozenset(state), pos, neg, _goal_relevant(*achievers, pos, neg), impossible)
+        index = {atom: i for i, atom in enumerate(bits.fluents)}
+        # A goal atom no operator touches keeps its value from the state: met, or never met.
+        unmet = tuple(Literal(a) for a in sorted(pos) if a not in index and a not in state)
+        unmet += tuple(Literal(a, positive=False) for a in sorted(neg) if a not in index and a in state)
+        if impossible or unmet:
+            return None, 0, len(bits.actions), impossible + unmet
+        task = replace(bits, init=_mask(index[a] for a in state if a in index),
+                       goal_pos=_mask(index[a] for a in pos if a in index),
+                       goal_neg=_mask(index[a] for a in neg if a in index))
+        plan, expanded = search_bits(task, algorithm=engine.algorithm, successors=successors, deadline=deadline)
+        return plan, expanded, len(bits.actions), ()
 
 
-def _goal_relevant(ops: tuple[Operator, ...], adders: dict[Atom, list[int]], deleters: dict[Atom, list[int]],
-                   pos: frozenset[Atom], neg: frozenset[Atom]) -> tuple[Operator, ...]:
-    """The operators backward-relevant to a goal: those adding a needed atom or deleting one needed false,
-    where the goal's atoms and the preconditions of relevant operators are needed. Dropping the others loses
-    no plan (taking them out of any plan leaves a plan), and a subtask's search no longer pays for every
-    other subtask's objects."""
-    kept: set[int] = set()
-    need_pos, need_neg = set(pos), set(neg)
-    todo = [(a, True) for a in sorted(pos)] + [(a, False) for a in sorted(neg)]
-    while todo:
-        atom, positive = todo.pop()
-        for i in (adders if positive else deleters).get(atom, ()):
-            if i in kept:
-                continue
-            kept.add(i)
-            for p in ops[i].pre_pos:
-                if p not in need_pos:
-                    need_pos.add(p)
-                    todo.append((p, True))
-            for n in ops[i].pre_neg:
-                if n not in need_neg:
-                    need_neg.add(n)
-                    todo.append((n, False))
-    return tuple(ops[i] for i in sorted(kept))
+def _mask(indices: Iterable[int]) -> int:
+    m = 0
+    for i in indices:
+        m |= 1 << i
+    return m

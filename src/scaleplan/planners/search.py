@@ -28,13 +28,14 @@ from collections.abc import Callable
 from typing import Literal as TypingLiteral
 
 from scaleplan.errors import PlanningTimeoutError
-from scaleplan.pddl.model import Domain, Problem
+from scaleplan.pddl.model import Domain, Literal, Problem
 from scaleplan.planners.grounding import GroundAction, GroundTask, ground
 from scaleplan.planners.heuristics import INFINITY, BitTask, RelaxedExploration, SuccessorGenerator
 from scaleplan.planners.lmcut import LandmarkCut
 from scaleplan.planners.result import PlanResult, PlanStatus
 
 SearchName = TypingLiteral["gbfs", "astar"]
+Searched = tuple[tuple[GroundAction, ...] | None, int, int, tuple[Literal, ...]]
 _PREFERRED_BOOST = 1000
 
 
@@ -47,8 +48,14 @@ def search(task: GroundTask, *, algorithm: SearchName = "gbfs",
     """(a plan or None if none exists, states expanded); raises PlanningTimeoutError at ``deadline``."""
     if task.unreachable_goal:
         return None, 0
-    bits = BitTask.encode(task)
-    successors = SuccessorGenerator(bits)
+    return search_bits(BitTask.encode(task), algorithm=algorithm, deadline=deadline)
+
+
+def search_bits(bits: BitTask, *, algorithm: SearchName = "gbfs", successors: SuccessorGenerator | None = None,
+                deadline: float | None = None) -> tuple[tuple[GroundAction, ...] | None, int]:
+    """:func:`search` on an encoded task (callers that search one operator set from many states and goals
+    encode it once and pass its successor generator)."""
+    successors = successors or SuccessorGenerator(bits)
     relaxed = RelaxedExploration(bits)
     try:
         if algorithm == "astar":
@@ -163,22 +170,28 @@ class BuiltinPlanner:
         return f"BuiltinPlanner({self.algorithm!r})"
 
     def solve(self, domain: Domain, problem: Problem, *, timeout: float = 60.0) -> PlanResult:
-        return self.solve_task(lambda deadline: ground(domain, problem, deadline=deadline), timeout=timeout)
-
-    def solve_task(self, make_task: Callable[[float], GroundTask], *, timeout: float = 60.0) -> PlanResult:
-        """Search the task ``make_task(deadline)`` builds (callers that ground once and mask per call)."""
-        start = time.monotonic()
-        deadline = start + timeout
-        try:
-            task = make_task(deadline)
+        def run(deadline: float) -> Searched:
+            task = ground(domain, problem, deadline=deadline)
             plan, expanded = search(task, algorithm=self.algorithm, deadline=deadline)
+            return plan, expanded, len(task.operators), task.unreachable_goal
+
+        return self.solve_with(run, timeout=timeout)
+
+    def solve_with(self, run: Callable[[float], Searched], *, timeout: float = 60.0) -> PlanResult:
+        """The result of ``run(deadline)``: (plan or None, states expanded, operators, unreachable goal literals).
+
+        For callers that ground once and search many masked tasks (:class:`scaleplan.pipeline.subplans.SubtaskSolver`).
+        """
+        start = time.monotonic()
+        try:
+            plan, expanded, operators, unreachable = run(start + timeout)
         except PlanningTimeoutError as exc:
             return PlanResult(PlanStatus.TIMEOUT, (), f"{exc} ({timeout:g} s)", time.monotonic() - start)
         seconds = time.monotonic() - start
-        size = f"{len(task.operators)} ground actions, {expanded} states expanded"
+        size = f"{operators} ground actions, {expanded} states expanded"
         if plan is not None:
             return PlanResult(PlanStatus.SOLVED, plan, f"plan of {len(plan)} actions ({size})", seconds)
-        if task.unreachable_goal:
-            goals = ", ".join(str(lit) for lit in task.unreachable_goal)
+        if unreachable:
+            goals = ", ".join(str(lit) for lit in unreachable)
             return PlanResult(PlanStatus.UNSOLVABLE, (), f"no action can make {goals} true", seconds)
         return PlanResult(PlanStatus.UNSOLVABLE, (), f"no plan exists: search space exhausted ({size})", seconds)
