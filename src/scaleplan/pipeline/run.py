@@ -44,7 +44,7 @@ from scaleplan.pipeline.propose import propose_from_goals, propose_offline
 from scaleplan.pipeline.relevance import GroundedTask, filter_task, ground_proposal, keep_objects, unfiltered
 from scaleplan.pipeline.repair import repair, validate
 from scaleplan.pipeline.request import Filtering, PlanRequest
-from scaleplan.pipeline.subplans import State, restricted_problem, solve_subtask
+from scaleplan.pipeline.subplans import State, SubtaskSolver, restricted_problem
 from scaleplan.planners.fast_downward import sas_plan_text
 from scaleplan.planners.grounding import GroundAction
 from scaleplan.robots import Team, parse_team
@@ -95,21 +95,22 @@ def _team(request: PlanRequest) -> Team:
 
 
 def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
-                     simulator: Simulator | None = None) -> tuple[PlanOutcome, Artefacts]:
+                     simulator: Simulator | None = None, proposal: Proposal | None = None
+                     ) -> tuple[PlanOutcome, Artefacts]:
     """Plan (and, if asked, execute and score) one instruction.
 
     Bad input (unknown scene, robots, planner) raises an InputError; a model server that
     cannot be reached raises a ModelError; everything else that fails is a recorded
     :class:`StageFailure` in the outcome. ``model`` and ``simulator`` override the
-    request's ``llm`` and ``sim`` (tests, benchmarks). The artefacts are also the
-    outcome's ``artefacts``.
+    request's ``llm`` and ``sim`` (tests, benchmarks); a given ``proposal`` replaces the propose
+    stage (benchmarks that scale the number of goals). The artefacts are also the outcome's ``artefacts``.
     """
-    outcome, artefacts = _plan_instruction(request, model, simulator)
+    outcome, artefacts = _plan_instruction(request, model, simulator, proposal)
     return replace(outcome, artefacts=MappingProxyType(dict(artefacts))), artefacts
 
 
-def _plan_instruction(request: PlanRequest, model: ChatModel | None,
-                      simulator: Simulator | None) -> tuple[PlanOutcome, Artefacts]:
+def _plan_instruction(request: PlanRequest, model: ChatModel | None, simulator: Simulator | None,
+                      proposal: Proposal | None) -> tuple[PlanOutcome, Artefacts]:
     scene = _scene(request)
     team = _team(request)
     domain = load_domain("household")
@@ -122,9 +123,11 @@ def _plan_instruction(request: PlanRequest, model: ChatModel | None,
     artefacts: Artefacts = {}
 
     # propose
-    proposal = run.timed(Stage.PROPOSE, lambda: _propose(request, scene, domain, model, log))
-    if isinstance(proposal, StageFailure):
-        return run.fail(proposal.stage, proposal.message), _calls(artefacts, log)
+    if proposal is None:
+        proposed = run.timed(Stage.PROPOSE, lambda: _propose(request, scene, domain, model, log))
+        if isinstance(proposed, StageFailure):
+            return run.fail(proposed.stage, proposed.message), _calls(artefacts, log)
+        proposal = proposed
     run.update(proposal=proposal, notes=proposal.notes)
     if not proposal.terminal_actions and not proposal.goals:
         unknown = f" (not understood: {', '.join(proposal.ungrounded)})" if proposal.ungrounded else ""
@@ -133,7 +136,8 @@ def _plan_instruction(request: PlanRequest, model: ChatModel | None,
     # filter
     try:
         grounded = run.timed(Stage.FILTER, lambda: ground_proposal(proposal, scene, team,
-                                                                    force_action=request.force_action))
+                                                                    force_action=request.force_action,
+                                                                    scoped=offline))
     except InputError as exc:
         return run.fail(Stage.FILTER, str(exc)), _calls(artefacts, log)
     run.update(notes=(*proposal.notes, *grounded.notes))
@@ -147,9 +151,13 @@ def _plan_instruction(request: PlanRequest, model: ChatModel | None,
     # decompose, allocate
     hp = grounded.hp
     if offline:
+        # one grounding of the filtered problem serves every subtask, robot and pair (robots masked)
+        solver = SubtaskSolver(filtered.domain, filtered.problem, [hp.pddl_names[r.name] for r in team],
+                               planner=request.planner, timeout=request.planner_timeout)
         try:
             subtasks, options = run.timed(Stage.DECOMPOSE, lambda: decompose_offline(
-                grounded, proposal, filtered, team, planner=request.planner, timeout=request.planner_timeout))
+                grounded, proposal, filtered, team, planner=request.planner, timeout=request.planner_timeout,
+                solver=solver))
         except InputError as exc:
             return run.fail(Stage.DECOMPOSE, str(exc)), _calls(artefacts, log)
         run.update(subtasks=subtasks)
@@ -158,7 +166,7 @@ def _plan_instruction(request: PlanRequest, model: ChatModel | None,
             return run.fail(Stage.DECOMPOSE, "no robot or pair of robots can do " + "; ".join(stuck)), \
                 _calls(artefacts, log)
         choices = {s.id: options[s.id].options() for s in subtasks}
-        produce = _planner_producer(filtered, grounded, request)
+        produce = _planner_producer(grounded, solver)
         model_plans: tuple[SubtaskPlan, ...] | None = None
     else:
         assert model is not None
@@ -311,15 +319,12 @@ def _model_integrate(model: ChatModel | None, log: CallLog, subtasks: tuple[Subt
     return StageFailure(Stage.INTEGRATE, timed) if isinstance(timed, str) else timed
 
 
-def _planner_producer(filtered: FilteredProblem, grounded: GroundedTask, request: PlanRequest
+def _planner_producer(grounded: GroundedTask, solver: SubtaskSolver
                       ) -> Callable[[Subtask, tuple[str, ...], State], tuple[GroundAction, ...] | str]:
     hp = grounded.hp
-    team = sorted(o.name for o in filtered.problem.objects if o.type == "robot")
 
     def produce(subtask: Subtask, robots: tuple[str, ...], state: State) -> tuple[GroundAction, ...] | str:
-        chosen = [hp.pddl_names[r] for r in robots]
-        result = solve_subtask(filtered.domain, filtered.problem, state, chosen, team, subtask.goal,
-                               planner=request.planner, timeout=request.planner_timeout)
+        result = solver.solve(state, [hp.pddl_names[r] for r in robots], subtask.goal)
         return result.plan if result.solved else result.message
 
     return produce

@@ -7,16 +7,34 @@ Plans therefore only ever name the chosen robots.
 
 States are frozensets of ground atoms over the full problem; an action's effects come
 from instantiating its schema (no grounding of the whole problem is needed).
+
+A job solves many subtasks on one filtered problem (every robot, every pair, every
+subtask). :class:`SubtaskSolver` grounds that problem once and, for the built-in
+planners, answers each call by *masking*: the operators of robots not chosen are
+left out (the operators of a set of robots are encoded once), the initial state and
+goal are the call's. That is the task the regrounded restricted problem gives (its
+operators are a subset reachable from the same state, and every masked-in extra is
+unreachable from it), without the grounding.
 """
 
 from __future__ import annotations
 
 from collections.abc import Collection, Iterable, Sequence
+from dataclasses import replace
 
 from scaleplan.errors import InputError
 from scaleplan.pddl.model import Atom, Domain, Literal, Problem
-from scaleplan.planners.grounding import GroundAction, substitute
+from scaleplan.planners.grounding import (
+    GroundAction,
+    GroundTask,
+    ground,
+    split_goal,
+    static_predicates,
+    substitute,
+)
+from scaleplan.planners.heuristics import BitTask, SuccessorGenerator
 from scaleplan.planners.registry import PLANNERS, PlanResult
+from scaleplan.planners.search import BuiltinPlanner, Searched, search_bits
 
 State = frozenset[Atom]
 
@@ -63,3 +81,73 @@ def solve_subtask(domain: Domain, problem: Problem, state: State, robots: Collec
         raise InputError(f"unknown planner {planner!r}; choose one of {', '.join(sorted(PLANNERS))}")
     sub = restricted_problem(problem, state, robots, all_robots, goal)
     return PLANNERS[planner].solve(domain, sub, timeout=timeout)
+
+
+class SubtaskSolver:
+    """:func:`solve_subtask` for many calls on one problem, grounded once (see the module docstring).
+
+    Planners other than the built-in ones (Fast Downward) get the restricted problem, as before.
+    """
+
+    def __init__(self, domain: Domain, problem: Problem, all_robots: Collection[str], *,
+                 planner: str = "builtin", timeout: float = 30.0) -> None:
+        if planner not in PLANNERS:
+            raise InputError(f"unknown planner {planner!r}; choose one of {', '.join(sorted(PLANNERS))}")
+        self.domain = domain
+        self.problem = problem
+        self.all_robots = frozenset(all_robots)
+        self.planner = planner
+        self.timeout = timeout
+        self._task: GroundTask | None = None
+        self._reached: frozenset[Atom] = frozenset()
+        self._static = static_predicates(domain)
+        self._by_robots: dict[frozenset[str], tuple[BitTask, SuccessorGenerator]] = {}
+        self._robots_of: tuple[frozenset[str], ...] = ()
+
+    def _grounded(self, deadline: float) -> GroundTask:
+        if self._task is None:
+            task = ground(self.domain, self.problem, deadline=deadline)
+            reached = set(task.init)
+            for op in task.operators:
+                reached |= op.add
+            self._task, self._reached = task, frozenset(reached)
+            self._robots_of = tuple(frozenset(a for a in op.action.args if a in self.all_robots)
+                                    for op in task.operators)
+        return self._task
+
+    def solve(self, state: State, robots: Collection[str], goal: Sequence[Literal]) -> PlanResult:
+        engine = PLANNERS[self.planner]
+        if not isinstance(engine, BuiltinPlanner):
+            return solve_subtask(self.domain, self.problem, state, robots, self.all_robots, goal,
+                                 planner=self.planner, timeout=self.timeout)
+        return engine.solve_with(lambda deadline: self._search(engine, state, frozenset(robots), goal, deadline),
+                                 timeout=self.timeout)
+
+    def _search(self, engine: BuiltinPlanner, state: State, chosen: frozenset[str], goal: Sequence[Literal],
+                deadline: float) -> Searched:
+        full = self._grounded(deadline)
+        encoded = self._by_robots.get(chosen)
+        if encoded is None:  # one encoding per set of robots; each call brings its own state and goal
+            ops = tuple(op for op, used in zip(full.operators, self._robots_of, strict=True) if used <= chosen)
+            bits = BitTask.encode(GroundTask(full.init, frozenset(), frozenset(), ops))
+            encoded = self._by_robots[chosen] = (bits, SuccessorGenerator(bits))
+        bits, successors = encoded
+        pos, neg, impossible = split_goal(tuple(goal), full.init, self._reached, self._static)
+        index = {atom: i for i, atom in enumerate(bits.fluents)}
+        # A goal atom no operator touches keeps its value from the state: met, or never met.
+        unmet = tuple(Literal(a) for a in sorted(pos) if a not in index and a not in state)
+        unmet += tuple(Literal(a, positive=False) for a in sorted(neg) if a not in index and a in state)
+        if impossible or unmet:
+            return None, 0, len(bits.actions), impossible + unmet
+        task = replace(bits, init=_mask(index[a] for a in state if a in index),
+                       goal_pos=_mask(index[a] for a in pos if a in index),
+                       goal_neg=_mask(index[a] for a in neg if a in index))
+        plan, expanded = search_bits(task, algorithm=engine.algorithm, successors=successors, deadline=deadline)
+        return plan, expanded, len(bits.actions), ()
+
+
+def _mask(indices: Iterable[int]) -> int:
+    m = 0
+    for i in indices:
+        m |= 1 << i
+    return m
