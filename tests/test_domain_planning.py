@@ -102,7 +102,7 @@ def test_a_weak_robot_cannot_lift_a_heavy_object_alone_but_two_can() -> None:
                 GroundAction("pickupobject-together", ("robot1", "robot2", "pot_1", "countertop_1", pot_class))]
     assert _check(hp, together) == "valid"
     hp, plan = _solve(WEAK_PAIR, "PutObject(Pot, StoveBurner)")
-    assert "pickupobject-together" in _names(plan) and "putobject-together" in _names(plan)
+    assert "pickupobject-together" in _names(plan) and "putobject-together-slot" in _names(plan)
     assert "pickupobject" not in _names(plan)
 
 

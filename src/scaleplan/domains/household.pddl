@@ -33,6 +33,7 @@
     (brewer ?o - item)        ; fills a Mug in it while on (CoffeeMachine)
     (faucet-serves ?f - item ?b - item)   ; running faucet f washes and fills what lies in basin b
     (knob-for ?k - item ?b - item)        ; StoveKnob k switches StoveBurner b
+    (single-slot ?o - item)               ; takes one object at a time (StoveBurner, Toaster, holders, ...)
     ; --- type-level facts -------------------------------------------------------------------------
     (kind ?o - item ?k - kind)            ; fluent: slicing turns kind-bread into kind-breadsliced
     (fits ?k - kind ?kr - kind)           ; an item of kind k may be put on/in one of kind kr
@@ -51,6 +52,7 @@
     (toggled ?o - item)
     (sliced ?o - item) (broken ?o - item) (dirty ?o - item) (cleaned ?o - item) (filled ?o - item)
     (cooked ?o - item) (hot ?o - item) (cold ?o - item) (moved ?o - item)
+    (occupied ?o - item)                  ; a single-slot receptacle that holds something
   )
 
   ; ============================== navigation ==============================
@@ -65,7 +67,7 @@
     :precondition (and (can-pickupobject ?r) (at ?r ?o) (handempty ?r) (pickupable ?o)
                        (in ?o ?from) (not (shut ?from)) (not (held ?from))
                        (mass-class ?o ?c) (lifts ?r ?c))
-    :effect (and (holding ?r ?o) (held ?o) (not (handempty ?r)) (not (in ?o ?from))))
+    :effect (and (holding ?r ?o) (held ?o) (not (handempty ?r)) (not (in ?o ?from)) (not (occupied ?from))))
 
   (:action pickupobject-together
     :parameters (?r1 - robot ?r2 - robot ?o - item ?from - item ?c - massclass)
@@ -74,12 +76,12 @@
                        (in ?o ?from) (not (shut ?from)) (not (held ?from))
                        (mass-class ?o ?c) (lifts-together ?r1 ?r2 ?c))
     :effect (and (holding ?r1 ?o) (holding ?r2 ?o) (held ?o) (joint ?o)
-                 (not (handempty ?r1)) (not (handempty ?r2)) (not (in ?o ?from))))
+                 (not (handempty ?r1)) (not (handempty ?r2)) (not (in ?o ?from)) (not (occupied ?from))))
 
   (:action putobject
     :parameters (?r - robot ?o - item ?p - item ?k - kind ?kp - kind)
     :precondition (and (can-putobject ?r) (at ?r ?p) (holding ?r ?o) (not (joint ?o))
-                       (receptacle ?p) (not (= ?o ?p)) (not (shut ?p)) (not (held ?p))
+                       (receptacle ?p) (not (= ?o ?p)) (not (shut ?p)) (not (held ?p)) (not (single-slot ?p))
                        (kind ?o ?k) (kind ?p ?kp) (fits ?k ?kp))
     :effect (and (in ?o ?p) (handempty ?r) (not (holding ?r ?o)) (not (held ?o))))
 
@@ -87,7 +89,7 @@
     :parameters (?r1 - robot ?r2 - robot ?o - item ?p - item ?k - kind ?kp - kind)
     :precondition (and (not (= ?r1 ?r2)) (can-putobject ?r1) (can-putobject ?r2) (at ?r1 ?p) (at ?r2 ?p)
                        (holding ?r1 ?o) (holding ?r2 ?o) (joint ?o)
-                       (receptacle ?p) (not (= ?o ?p)) (not (shut ?p)) (not (held ?p))
+                       (receptacle ?p) (not (= ?o ?p)) (not (shut ?p)) (not (held ?p)) (not (single-slot ?p))
                        (kind ?o ?k) (kind ?p ?kp) (fits ?k ?kp))
     :effect (and (in ?o ?p) (handempty ?r1) (handempty ?r2) (not (holding ?r1 ?o)) (not (holding ?r2 ?o))
                  (not (held ?o)) (not (joint ?o))))
@@ -101,6 +103,26 @@
     :parameters (?r - robot ?o - item ?f - item)
     :precondition (and (can-throwobject ?r) (holding ?r ?o) (not (joint ?o)) (floor ?f))
     :effect (and (in ?o ?f) (handempty ?r) (not (holding ?r ?o)) (not (held ?o))))
+
+  ; ============================== single-slot receptacles ==============================
+  ; A StoveBurner, Toaster, CoffeeMachine or holder takes one object: AI2-THOR refuses a second
+  ; ("No valid positions to place object found"). Putting into one needs it free and fills it;
+  ; picking its object up frees it (the pickup actions delete (occupied ?from)).
+  (:action putobject-slot
+    :parameters (?r - robot ?o - item ?p - item ?k - kind ?kp - kind)
+    :precondition (and (can-putobject ?r) (at ?r ?p) (holding ?r ?o) (not (joint ?o))
+                       (receptacle ?p) (not (= ?o ?p)) (not (held ?p)) (single-slot ?p) (not (occupied ?p))
+                       (kind ?o ?k) (kind ?p ?kp) (fits ?k ?kp))
+    :effect (and (in ?o ?p) (occupied ?p) (handempty ?r) (not (holding ?r ?o)) (not (held ?o))))
+
+  (:action putobject-together-slot
+    :parameters (?r1 - robot ?r2 - robot ?o - item ?p - item ?k - kind ?kp - kind)
+    :precondition (and (not (= ?r1 ?r2)) (can-putobject ?r1) (can-putobject ?r2) (at ?r1 ?p) (at ?r2 ?p)
+                       (holding ?r1 ?o) (holding ?r2 ?o) (joint ?o)
+                       (receptacle ?p) (not (= ?o ?p)) (not (held ?p)) (single-slot ?p) (not (occupied ?p))
+                       (kind ?o ?k) (kind ?p ?kp) (fits ?k ?kp))
+    :effect (and (in ?o ?p) (occupied ?p) (handempty ?r1) (handempty ?r2) (not (holding ?r1 ?o))
+                 (not (holding ?r2 ?o)) (not (held ?o)) (not (joint ?o))))
 
   ; ============================== opening ==============================
   (:action openobject

@@ -222,6 +222,7 @@ def _static_predicates(kind_type: str, caps: frozenset[str], info: knowledge.Obj
         "heat-source": kind_type in APPLIANCE_HEAT,
         "cold-source": "isColdSource" in caps or (info is not None and info.cold_source),
         "brewer": kind_type in BREWERS,
+        "single-slot": "receptacle" in caps and kind_type in knowledge.SINGLE_SLOT,
     }
     return tuple(p for p, holds in unary.items() if holds)
 
@@ -329,6 +330,8 @@ def problem_from_scene(scene: Scene, team: Team, goal: tuple[Literal, ...] = (),
             kinds[kind_name(info.sliced_type)] = info.sliced_type
         if obj.parent is not None:
             init.add(Atom("in", (name, pddl_of[obj.parent])))
+            if scene.get(obj.parent).object_type in knowledge.SINGLE_SLOT:
+                init.add(Atom("occupied", (pddl_of[obj.parent],)))  # taken at the start: choose another
         if obj.object_type == "Floor":
             init.add(Atom("floor", (name,)))
     init.update(_type_facts(held_types, receptacle_types, sliceable, force_action))

@@ -39,6 +39,8 @@ ACTIONS: Mapping[str, tuple[str | None, tuple[int, ...], tuple[int, ...]]] = Map
     "pickupobject-together": ("PickupObject", (0, 1), (2,)),
     "putobject": ("PutObject", (0,), (1, 2)),
     "putobject-together": ("PutObject", (0, 1), (2, 3)),
+    "putobject-slot": ("PutObject", (0,), (1, 2)),
+    "putobject-together-slot": ("PutObject", (0, 1), (2, 3)),
     "drophandobject": ("DropHandObject", (0,), (1,)),
     "throwobject": ("ThrowObject", (0,), (1,)),
     "openobject": ("OpenObject", (0,), (1,)),
@@ -74,6 +76,8 @@ _GOAL_EFFECT: Mapping[str, tuple[str, tuple[int, ...], bool]] = MappingProxyType
     "pickupobject-together": ("held", (2,), True),
     "putobject": ("in", (1, 2), True),
     "putobject-together": ("in", (2, 3), True),
+    "putobject-slot": ("in", (1, 2), True),
+    "putobject-together-slot": ("in", (2, 3), True),
     "drophandobject": ("held", (1,), False),
     "throwobject": ("held", (1,), False),
     "openobject": ("opened", (1,), True),
@@ -137,7 +141,16 @@ def resolve_object(hp: HouseholdProblem, scene: Scene | None, arg: str, *,
         hint = f"; close matches: {', '.join(close)}" if close else f"; it has {len(scene_types)} types"
         where = f"scene {scene.name}" if scene is not None else f"problem {hp.problem.name}"
         raise UnknownObjectError(f"{where} has no object or type {arg!r}{hint}")
-    return found[0], pieces
+    return sorted(found, key=lambda n: _free_first(hp, n))[0], pieces
+
+
+def _free_first(hp: HouseholdProblem, item: str) -> tuple[bool, str]:
+    """Sort key: a single-slot receptacle taken at the start (a Pot on the burner) comes last, and a StoveKnob
+    sorts by its burner, so ``PutObject(Pan, StoveBurner)`` and ``SwitchOn(StoveKnob)`` pick the same free one."""
+    init = hp.problem.init
+    burners = sorted(a.args[1] for a in init if a.predicate == "knob-for" and a.args[0] == item)
+    slot = burners[0] if burners else item
+    return Atom("occupied", (slot,)) in init, slot
 
 
 def _facts(state: State, predicate: str, first: str | None = None) -> list[Atom]:
@@ -185,7 +198,8 @@ def _schema(hp: HouseholdProblem, skill: str, items: list[str], robot: str, stat
         return GroundAction("pickupobject", (robot, obj, source, _value(init, "mass-class", obj, "?c")))
     if skill == "PutObject":
         kind = _sliced_kind(hp, obj) if pieces else _value(state, "kind", obj, "?k")
-        return GroundAction("putobject", (robot, obj, items[1], kind, _value(state, "kind", items[1], "?kp")))
+        name = "putobject-slot" if _has(init, "single-slot", items[1]) else "putobject"
+        return GroundAction(name, (robot, obj, items[1], kind, _value(state, "kind", items[1], "?kp")))
     if skill in ("DropHandObject", "ThrowObject"):
         return GroundAction(skill.lower(), (robot, obj, _floor(hp)))
     if skill == "OpenObject":
@@ -304,7 +318,7 @@ def goal_for(hp: HouseholdProblem, terminal_actions: Iterable[GroundAction]) -> 
         args = tuple(action.args[i] for i in positions)
         if any(is_unbound(a) for a in args):
             continue
-        if action.name in ("putobject", "putobject-together"):
+        if action.name.startswith("putobject"):
             kind = action.args[positions[0] + 2]
             kind_type = hp.kinds.get(kind, "")
             if kind_type and knowledge.base_type(kind_type) != kind_type:

@@ -112,6 +112,8 @@ _WORDS: dict[str, tuple[str, str]] = {
     "hot": ("{0} is hot", "{0} is not hot"),
     "cold": ("{0} is cold", "{0} is not cold"),
     "moved": ("{0} has been pushed or pulled", "{0} has not been pushed or pulled"),
+    "occupied": ("{0} already holds something (it takes one object)", "{0} is free"),
+    "single-slot": ("{0} takes one object at a time", "{0} takes several objects"),
     "pickupable": ("{0} can be picked up", "{0} cannot be picked up"),
     "receptacle": ("{0} can hold objects", "{0} cannot hold objects"),
     "openable": ("{0} can be opened", "{0} cannot be opened"),

@@ -31,6 +31,11 @@ ROOMS: tuple[str, ...] = ("kitchen", "living_room", "bedroom", "bathroom")
 #: Receptacles that receive objects only while open (checked even with forceAction).
 MUST_BE_OPEN: frozenset[str] = frozenset({"Drawer", "Cabinet", "Fridge", "Microwave", "Box", "LaundryHamper"})
 
+#: Receptacles that take one object at a time (a second PutObject: "No valid positions to place object found").
+SINGLE_SLOT: frozenset[str] = frozenset(
+    {"CoffeeMachine", "Toaster", "StoveBurner", "ToiletPaperHanger", "TowelHolder", "HandTowelHolder"}
+)
+
 #: Receptacle type -> the only held types it accepts (checked even with forceAction).
 SPECIFIC_RECEPTACLES: Mapping[str, frozenset[str]] = MappingProxyType(
     {

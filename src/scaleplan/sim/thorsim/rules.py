@@ -37,10 +37,8 @@ COFFEE_CUPS = frozenset({"Mug"})
 #: Basins a Faucet can run into, and their shells (Sink = SinkBasin for contents).
 BASIN_TYPES = frozenset({"SinkBasin", "BathtubBasin"})
 LIQUIDS = frozenset({"coffee", "water", "wine"})
-#: Receptacles that take one object at a time.
-SINGLE_SLOT = frozenset(
-    {"CoffeeMachine", "Toaster", "StoveBurner", "ToiletPaperHanger", "TowelHolder", "HandTowelHolder"}
-)
+#: Receptacles that take one object at a time (one table, shared with the PDDL problem builder).
+SINGLE_SLOT = knowledge.SINGLE_SLOT
 
 
 @lru_cache(maxsize=512)
