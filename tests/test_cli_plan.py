@@ -55,3 +55,12 @@ def test_llm_timeout_reaches_the_backend(monkeypatch: pytest.MonkeyPatch) -> Non
     assert main(["plan", "Switch off the light", "--llm", "openai:m", "--llm-timeout", "7.5"]) == 5
     assert seen["timeout_s"] == 7.5
     assert main(["plan", "Switch off the light", "--llm-timeout", "nan"]) == 2
+
+
+def test_plan_py_for_a_built_in_scene_says_it_cannot_run_on_real_ai2thor(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["plan", "Switch off the light", "--out", str(tmp_path)]) == 0
+    out = " ".join(capsys.readouterr().out.split())
+    assert "built-in scene 'kitchen', which real AI2-THOR does not have: it cannot run on real AI2-THOR" in out
+    assert json.loads((tmp_path / "plan.json").read_text())["ithor"] is False
+    assert "cannot run on real AI2-THOR" in (tmp_path / "plan.py").read_text()

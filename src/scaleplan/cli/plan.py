@@ -26,6 +26,7 @@ from scaleplan.pipeline.outcome import Mode, PlanOutcome, Stage
 from scaleplan.pipeline.report import outcome_json, render_outcome, write_outputs
 from scaleplan.pipeline.request import PlanRequest
 from scaleplan.pipeline.run import plan_instruction
+from scaleplan.pipeline.translate import is_ithor_scene
 from scaleplan.planners.registry import PLANNERS
 
 EXIT_NO_PLAN = 3
@@ -99,4 +100,7 @@ def run(args: argparse.Namespace) -> int:
         render_outcome(console, outcome)
         if args.out is not None:
             console.print(f"[dim]wrote {', '.join(sorted(artefacts))} to {args.out}[/dim]")
+            if "plan.py" in artefacts and not is_ithor_scene(outcome.scene):
+                console.print(f"plan.py is for scaleplan's built-in scene {outcome.scene!r}, which real AI2-THOR "
+                              "does not have: it cannot run on real AI2-THOR (plan on a FloorPlanN scene for that)")
     return exit_code(outcome)

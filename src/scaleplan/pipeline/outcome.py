@@ -112,6 +112,17 @@ class Repair:
 
 
 @dataclass(frozen=True)
+class ExecutionRepair:
+    """One execution repair (verified mode): the failure seen, in words, what was observed and done."""
+
+    failure: str
+    stopped: tuple[str, ...]
+    set_aside: tuple[str, ...]
+    result: str
+    replanned_steps: int = 0
+
+
+@dataclass(frozen=True)
 class StageFailure:
     stage: Stage
     message: str
@@ -135,6 +146,7 @@ class PlanOutcome:
     schedule: Schedule | None = None
     execution: ExecutionResult | None = None
     score: TaskScore | None = None
+    execution_repairs: tuple[ExecutionRepair, ...] = ()
     seconds: Mapping[str, float] = field(default_factory=lambda: MappingProxyType({}))
     model_seconds: float = 0.0
     notes: tuple[str, ...] = ()

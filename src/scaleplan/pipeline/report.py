@@ -52,6 +52,9 @@ def outcome_json(outcome: PlanOutcome) -> dict[str, Any]:
             "attempted": outcome.execution.attempted,
             "succeeded": outcome.execution.succeeded,
             "failures": [{"step": str(r.step), "error": r.error} for r in outcome.execution.failures],
+            "repairs": [{"failure": r.failure, "stopped": list(r.stopped), "set_aside": list(r.set_aside),
+                         "result": r.result, "replanned_steps": r.replanned_steps}
+                        for r in outcome.execution_repairs],
         }
     if outcome.score is not None:
         data["score"] = {"gcr": round(outcome.score.gcr, 4), "complete": outcome.score.complete,
@@ -110,6 +113,9 @@ def render_outcome(console: Console, outcome: PlanOutcome) -> None:
         console.print(f"executed: {e.succeeded}/{e.attempted} skills succeeded (ER {e.executability:.2f})")
         for record in e.failures:
             console.print(f"  [red]{record.step}: {record.error}[/red]")
+        for again in outcome.execution_repairs:
+            stopped = f"; {', '.join(again.stopped)} stopped responding and was left out" if again.stopped else ""
+            console.print(f"[cyan]execution repair[/cyan]: {again.failure}{stopped}; {again.result}")
     if outcome.score is not None:
         score = outcome.score
         verdict = "[green]all goals met[/green]" if score.complete else "[red]goals unmet[/red]"

@@ -49,3 +49,4 @@ class PlanRequest:
     joint_decompose_allocate: bool = False  # ablation "no-ef+jtp": decomposition and allocation in one call
     planner_timeout: float = 30.0
     max_repairs: int = 5
+    max_execution_repairs: int = 2  # verified mode: replans after a failed executed step

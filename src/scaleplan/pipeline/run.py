@@ -39,6 +39,7 @@ from scaleplan.pipeline.outcome import (
     SubtaskPlan,
 )
 from scaleplan.pipeline.propose import propose_offline
+from scaleplan.pipeline.recovery import recover
 from scaleplan.pipeline.relevance import GroundedTask, filter_task, ground_proposal, keep_objects, unfiltered
 from scaleplan.pipeline.repair import repair, validate
 from scaleplan.pipeline.request import Filtering, PlanRequest
@@ -193,11 +194,12 @@ def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
     schedule = run.timed(Stage.TRANSLATE, lambda: to_schedule(hp, timed_plan))
     run.update(schedule=schedule)
     try:  # the translator re-checks skills and robots: a schedule that slipped past them is a recorded failure
-        document = translate.plan_document(schedule, team, scene.name)
+        document, script = run.timed(Stage.TRANSLATE, lambda: translate.translate(
+            schedule, team, scene, force_action=request.force_action))
     except InputError as exc:
         return run.fail(Stage.TRANSLATE, str(exc)), _calls(artefacts, log)
     artefacts["plan.json"] = json.dumps(document, indent=2, sort_keys=True) + "\n"
-    artefacts["plan.py"] = translate.plan_script(schedule, team, scene.name)
+    artefacts["plan.py"] = script
 
     # execute, score
     if request.execute:
@@ -205,6 +207,15 @@ def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
         try:
             execution = run.timed(Stage.EXECUTE, lambda: execute(schedule, sim, scene, team,
                                                                  force_action=request.force_action))
+            if request.mode is Mode.VERIFIED and execution.failures and request.max_execution_repairs > 0:
+                def replan(observed: Scene, live: Team) -> PlanOutcome:
+                    return plan_instruction(replace(request, scene=observed, robots=live, execute=False),
+                                            model=model)[0]
+
+                execution, fixes = run.timed(Stage.EXECUTE, lambda: recover(
+                    execution, sim, scene, team, replan, force_action=request.force_action,
+                    max_rounds=request.max_execution_repairs))
+                run.update(execution_repairs=fixes)
         finally:
             sim.close()
         run.update(execution=execution)

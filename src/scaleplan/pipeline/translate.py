@@ -5,6 +5,20 @@ The translation is deterministic and template-based. The script is a fixed templ
 as a JSON string literal. Skill names are checked against :data:`scaleplan.robots.SKILLS`
 and robot names against the team, so nothing a model wrote can become code.
 
+The script replays the executor's **primitive expansion**, not the skill list: :func:`expand`
+runs the schedule once in ThorSim and records, per step, the primitives the executor sent
+(CleanObject of a held object is PutObject into the basin and the faucet on and off; a
+StoveBurner is switched through its knob). A piece made by slicing
+(``<parentId>|<Type>Sliced_<k>``, an Egg's ``EggCracked_0``) is written as a reference the
+script resolves at run time (the same rule as :mod:`scaleplan.sim.resolve`: a PickupObject
+takes the lowest-numbered piece no pickup of the run used yet). A step the executor refused
+before sending anything (a robot over its capacity, nothing to resolve) is written with the
+reason; a joint partner's step names the robot that sent the joint action.
+
+Real AI2-THOR has only its own scenes (``FloorPlanN``): for scaleplan's built-in scenes the
+document says ``"ithor": false`` and the script refuses to start (unless told it runs against
+a stand-in controller that knows the scene).
+
 >>> from scaleplan.robots import DEFAULT_TEAM
 >>> from scaleplan.schedule import Schedule, Step
 >>> plan = plan_document(Schedule((Step(0, "robot1", "SwitchOff", ("LightSwitch|1",)),)), DEFAULT_TEAM, "kitchen")
@@ -16,6 +30,7 @@ from __future__ import annotations
 
 import json
 import re
+from collections.abc import Mapping
 from importlib import resources
 from string import Template
 from typing import Any
@@ -23,41 +38,110 @@ from typing import Any
 from scaleplan import __version__
 from scaleplan.errors import InputError
 from scaleplan.robots import SKILLS, Team
-from scaleplan.schedule import Schedule
+from scaleplan.schedule import Schedule, Step
+from scaleplan.sim.executor import SkillRecord, execute, execution_order
+from scaleplan.sim.skills import Primitive
+from scaleplan.world.scene import Scene
 
-PLAN_FORMAT = "scaleplan-plan/1"
+PLAN_FORMAT = "scaleplan-plan/2"
+ITHOR_SCENE = re.compile(r"^FloorPlan\d+(_physics)?$")
+_PIECE = re.compile(r"^(?P<type>[A-Za-z]+)_(?P<k>\d+)$")
+
+Expansion = Mapping[Step, SkillRecord]
 
 
-def plan_document(schedule: Schedule, team: Team, scene: str) -> dict[str, Any]:
-    """The JSON plan: scene, robots, makespan, and time-indexed steps."""
+def is_ithor_scene(name: str) -> bool:
+    """Whether real AI2-THOR has this scene (``FloorPlan1`` .. ``FloorPlan430``, ``_physics`` variants)."""
+    return bool(ITHOR_SCENE.match(name))
+
+
+def expand(schedule: Schedule, scene: Scene, team: Team, *, force_action: bool = True) -> Expansion:
+    """The executor's record of every step, from one deterministic ThorSim run of the schedule."""
+    from scaleplan.sim.thorsim import ThorSim
+    from scaleplan.sim.thorsim.simulator import MAX_AGENTS
+
+    if len(team) > MAX_AGENTS:
+        raise InputError(f"AI2-THOR runs at most {MAX_AGENTS} agents, the team has {len(team)} robots")
+    result = execute(schedule, ThorSim(agent_count=max(1, len(team))), scene, team, force_action=force_action)
+    return {record.step: record for record in result.records}
+
+
+def _object_ref(object_id: str, initial: frozenset[str]) -> dict[str, Any]:
+    """A concrete id, or a piece of a scene object (``Bread|..|BreadSliced_3``) to resolve at run time."""
+    parent, _, tail = object_id.rpartition("|")
+    match = _PIECE.match(tail)
+    if object_id not in initial and parent in initial and match:
+        return {"piece": {"of": parent, "type": match.group("type"), "recorded": object_id}}
+    return {"objectId": object_id}
+
+
+def _primitive_entry(call: Primitive, initial: frozenset[str]) -> dict[str, Any]:
+    entry: dict[str, Any] = {"action": call.action}
+    if call.object_id:
+        entry.update(_object_ref(call.object_id, initial))
+    if call.move_magnitude is not None:
+        entry["moveMagnitude"] = call.move_magnitude
+    return entry
+
+
+def _expanded(record: SkillRecord, initial: frozenset[str]) -> dict[str, Any]:
+    if record.lead:
+        return {"joint_lead": record.lead}
+    if not record.calls and not record.success:
+        return {"refused": record.error}
+    return {"primitives": [_primitive_entry(c, initial) for c in record.calls]}
+
+
+def plan_document(schedule: Schedule, team: Team, scene: str, expansion: Expansion | None = None,
+                  initial_ids: frozenset[str] = frozenset()) -> dict[str, Any]:
+    """The JSON plan: scene, robots, makespan, and time-indexed steps in execution order (with their
+    primitives when ``expansion`` is given; ``initial_ids`` are the scene's objects, to tell pieces)."""
     names = {r.name for r in team}
     for step in schedule.steps:
         if step.skill not in SKILLS:
             raise InputError(f"cannot translate {step}: {step.skill} is not a skill ({', '.join(SKILLS)})")
         if step.robot not in names:
             raise InputError(f"cannot translate {step}: {step.robot} is not in the team ({', '.join(sorted(names))})")
+    steps = []
+    for s in execution_order(schedule, team):
+        entry: dict[str, Any] = {"time": s.time, "robot": s.robot, "skill": s.skill, "args": list(s.args)}
+        if expansion is not None and s in expansion:
+            entry.update(_expanded(expansion[s], initial_ids))
+        steps.append(entry)
     return {
         "format": PLAN_FORMAT,
         "scene": scene,
+        "ithor": is_ithor_scene(scene),
         "robots": [
             {"name": r.name, "skills": sorted(r.skills), "mass_capacity": r.mass_capacity} for r in team
         ],
         "makespan": schedule.makespan,
-        "steps": [
-            {"time": s.time, "robot": s.robot, "skill": s.skill, "args": list(s.args)} for s in schedule.steps
-        ],
+        "steps": steps,
     }
 
 
-def plan_script(schedule: Schedule, team: Team, scene: str) -> str:
-    """A standalone Python script that runs the schedule in real AI2-THOR."""
-    document = plan_document(schedule, team, scene)
+def translate(schedule: Schedule, team: Team, scene: Scene, *,
+              force_action: bool = True) -> tuple[dict[str, Any], str]:
+    """The JSON plan with each step's primitives, and the script that replays them (see the module docstring)."""
+    document = plan_document(schedule, team, scene.name)  # checks skills and robots before anything runs
+    expansion = expand(schedule, scene, team, force_action=force_action)
+    document = plan_document(schedule, team, scene.name, expansion, frozenset(o.object_id for o in scene.objects))
+    return document, plan_script(document)
+
+
+def plan_script(document: Mapping[str, Any]) -> str:
+    """A standalone Python script that replays a plan document's primitives in real AI2-THOR."""
     template = Template(
         resources.files("scaleplan.pipeline").joinpath("templates/ai2thor_script.py.tmpl").read_text()
     )
+    name = re.sub(r"[^\w .-]", "_", str(document["scene"]))
+    where = (f"AI2-THOR scene {name}" if document["ithor"] else
+             f"scaleplan's built-in scene {name!r}, which real AI2-THOR does not have: this script cannot run "
+             "on real AI2-THOR (plan on a FloorPlanN scene for that; --any-scene runs it against a stand-in "
+             "controller that knows the scene)")
     # repr() of a str is always a plain string literal: the data cannot become code.
     return template.substitute(
         version=__version__,
-        scene=re.sub(r"[^\w .-]", "_", scene),
+        scene=where,
         plan_json=repr(json.dumps(document, sort_keys=True)),
     )

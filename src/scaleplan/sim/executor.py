@@ -37,19 +37,25 @@ from scaleplan.robots import Robot, Team
 from scaleplan.schedule import Schedule, Step
 from scaleplan.sim.protocol import Simulator
 from scaleplan.sim.resolve import ResolutionError
-from scaleplan.sim.skills import SKILL_RUNNERS, SkillAttempt, SkillFailure, SkillRunner
+from scaleplan.sim.skills import SKILL_RUNNERS, Primitive, SkillAttempt, SkillFailure, SkillRunner
 from scaleplan.world.scene import Scene
 
 
 @dataclass(frozen=True)
 class SkillRecord:
-    """One attempted skill: the step, whether it worked, why not, what it sent, which objects it used."""
+    """One attempted skill: the step, whether it worked, why not, what it sent, which objects it used.
+
+    ``calls`` are the primitives with their arguments (what ``plan.py`` replays); ``lead`` names the robot
+    that sent a joint action for this partner step (which then sent nothing itself).
+    """
 
     step: Step
     success: bool
     error: str = ""
     primitives: tuple[str, ...] = ()
     object_ids: tuple[str, ...] = ()
+    calls: tuple[Primitive, ...] = ()
+    lead: str = ""
 
     def __post_init__(self) -> None:
         if self.success and self.error:
@@ -121,7 +127,8 @@ def _run_step(
     attempt = SkillAttempt()
 
     def record(success: bool, error: str = "") -> SkillRecord:
-        return SkillRecord(step, success, error, tuple(attempt.primitives), tuple(attempt.object_ids))
+        return SkillRecord(step, success, error, tuple(attempt.primitives), tuple(attempt.object_ids),
+                           tuple(attempt.calls))
 
     refusal = _refusal(step, robots)
     if refusal:
@@ -190,7 +197,8 @@ def _run_time_index(
         lead_record = done[step]
         for partner in partners:
             error = "" if lead_record.success else f"joint {step.skill} led by {lead.name}: {lead_record.error}"
-            done[partner] = SkillRecord(partner, lead_record.success, error, (), lead_record.object_ids)
+            done[partner] = SkillRecord(partner, lead_record.success, error, (), lead_record.object_ids,
+                                        lead=step.robot)
     return [done[s] for s in steps]
 
 
@@ -207,14 +215,15 @@ def _snapshot(meta: Mapping[str, object]) -> Mapping[str, object]:
 
 
 def execute(
-    schedule: Schedule, sim: Simulator, scene: Scene, team: Team, *, force_action: bool = True
+    schedule: Schedule, sim: Simulator, scene: Scene, team: Team, *, force_action: bool = True, reset: bool = True
 ) -> ExecutionResult:
-    """Reset ``sim`` to ``scene`` and run ``schedule`` with ``team`` (robot i = agent i).
+    """Reset ``sim`` to ``scene`` and run ``schedule`` with ``team`` (robot i = agent i); with
+    ``reset=False``, go on from the simulator's current state (an execution repair's continuation).
 
     Raises SimulatorError only when the simulator cannot host the team (fewer agents
     than robots); everything that goes wrong during the episode is recorded.
     """
-    event = sim.reset(scene)
+    event = sim.reset(scene) if reset else sim.last_event
     if len(event.events) < len(team):
         raise SimulatorError(
             f"the simulator has {len(event.events)} agent(s) but the team has {len(team)} robots: "
@@ -226,6 +235,10 @@ def execute(
     records: list[SkillRecord] = []
     for time in sorted({s.time for s in ordered}):
         records += _run_time_index(runner, tuple(s for s in ordered if s.time == time), robots)
+    return ExecutionResult(tuple(records), final_objects(sim), frozenset(sim.cleaned_objects()))
+
+
+def final_objects(sim: Simulator) -> tuple[Mapping[str, object], ...]:
+    """Read-only copies of every object's metadata as the simulator reports it now."""
     objects = sim.last_event.metadata.get("objects", [])
-    final = tuple(_snapshot(o) for o in objects if isinstance(o, Mapping))
-    return ExecutionResult(tuple(records), final, frozenset(sim.cleaned_objects()))
+    return tuple(_snapshot(o) for o in objects if isinstance(o, Mapping))

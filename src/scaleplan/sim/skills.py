@@ -52,12 +52,25 @@ class SkillFailure(Exception):
     """A skill stopped: the simulator refused a primitive, or the executor refused the skill."""
 
 
+@dataclass(frozen=True)
+class Primitive:
+    """One primitive a skill sent, with the arguments a replay needs (``agentId``/``forceAction`` aside).
+
+    ``action`` is an AI2-THOR action name, or ``navigate_to`` for the simulator's move next to an object.
+    """
+
+    action: str
+    object_id: str = ""
+    move_magnitude: float | None = None
+
+
 @dataclass
 class SkillAttempt:
     """What one skill did so far (filled in while it runs)."""
 
     primitives: list[str] = field(default_factory=list)
     object_ids: list[str] = field(default_factory=list)
+    calls: list[Primitive] = field(default_factory=list)
 
 
 def agent_event(event: Event, agent_id: int) -> Event:
@@ -110,6 +123,7 @@ class SkillRunner:
     # -- primitives --------------------------------------------------------------------
     def primitive(self, attempt: SkillAttempt, agent_id: int, action: str, **kwargs: Any) -> Event:
         attempt.primitives.append(action)
+        attempt.calls.append(Primitive(action, str(kwargs.get("objectId", "")), kwargs.get("moveMagnitude")))
         try:
             event = self.sim.step(action, agentId=agent_id, forceAction=self.force_action, **kwargs)
         except ThorUnavailableError:
@@ -121,6 +135,7 @@ class SkillRunner:
 
     def navigate(self, attempt: SkillAttempt, agent_id: int, object_id: str) -> Event:
         attempt.primitives.append("navigate_to")
+        attempt.calls.append(Primitive("navigate_to", object_id))
         try:
             event = self.sim.navigate_to(object_id, agent_id)
         except ThorUnavailableError:

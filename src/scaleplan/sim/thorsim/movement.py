@@ -1,14 +1,19 @@
-"""Agent actions without an object: moves, turns, teleports, Pass/Done.
+"""Agent actions without an object: moves, turns, teleports, Pass/Done, and the two pose queries.
 
 There are no walls: moves always succeed (AI2-THOR checks collisions; see docs/thorsim.md).
+With no navmesh, ``GetReachablePositions`` returns an empty list and ``GetInteractablePoses``
+the one pose :meth:`ThorSim.navigate_to` would move to (so a script that navigates the
+AI2-THOR way -- poses, then ``TeleportFull`` -- ends where the executor's navigation does).
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
 
+from scaleplan.sim.thorsim import messages
+from scaleplan.sim.thorsim.containment import carrier
 from scaleplan.sim.thorsim.context import ActionFailed, Context, Handler
-from scaleplan.sim.thorsim.navigation import GRID_SIZE, carry, move_agent, step_vector
+from scaleplan.sim.thorsim.navigation import GRID_SIZE, carry, interaction_pose, move_agent, step_vector, where
 
 
 def _move(ctx: Context) -> object:
@@ -69,6 +74,23 @@ def _noop(ctx: Context) -> object:
     return None
 
 
+def _reachable_positions(ctx: Context) -> object:
+    return []
+
+
+def _interactable_poses(ctx: Context) -> object:
+    oid = ctx.args.get("objectId")
+    t = ctx.world.things.get(oid) if isinstance(oid, str) else None
+    if t is None or t.hidden:
+        raise ActionFailed(messages.INVALID_ID)
+    agent = ctx.agent
+    if carrier(ctx.world, t) == ctx.agent_id:
+        (x, y, z), yaw = agent.position, agent.rotation_y
+    else:
+        (x, y, z), yaw = interaction_pose(agent, where(ctx.world, t))
+    return [{"x": x, "y": y, "z": z, "rotation": yaw, "horizon": agent.horizon, "standing": agent.standing}]
+
+
 HANDLERS: dict[str, Handler] = {
     "MoveAhead": _move,
     "MoveBack": _move,
@@ -82,6 +104,8 @@ HANDLERS: dict[str, Handler] = {
     "Crouch": _posture,
     "Teleport": _teleport,
     "TeleportFull": _teleport,
+    "GetReachablePositions": _reachable_positions,
+    "GetInteractablePoses": _interactable_poses,
     "Pass": _noop,
     "Done": _noop,
 }

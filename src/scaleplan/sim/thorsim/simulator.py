@@ -25,7 +25,7 @@ from typing import Any
 
 from scaleplan.errors import SimulatorError
 from scaleplan.sim.thorsim import effects, manipulation, messages, movement, switching, transformation
-from scaleplan.sim.thorsim.containment import carrier
+from scaleplan.sim.thorsim.containment import attach, carrier, detach, subtree, within
 from scaleplan.sim.thorsim.context import ActionFailed, Context, Handler
 from scaleplan.sim.thorsim.devices import link_faucets, link_knobs
 from scaleplan.sim.thorsim.events import Entry, ThorEvent, ViewCache, object_record
@@ -170,6 +170,30 @@ class ThorSim:
             agent.last_success, agent.last_error, agent.last_return = True, "", round(travelled, 4)
         self._last = self._event(agent_id)
         return self._last
+
+    # --- fault injection (scaleplan.sim.faults) -----------------------------------------
+    def refuse(self, action: str, agent_id: int, message: str) -> ThorEvent:
+        """Record ``action`` of an agent as failed with ``message``, changing nothing else."""
+        agent = self.world.agents[agent_id]
+        agent.last_action, agent.last_success, agent.last_error, agent.last_return = action, False, message, None
+        self._last = self._event(agent_id)
+        return self._last
+
+    def displace(self, object_id: str, receptacle_id: str) -> bool:
+        """Move an object that nobody holds into another receptacle behind the plan's back; False when it
+        cannot be (unknown, hidden or held object, unknown receptacle, or the receptacle is inside it)."""
+        world = self.world
+        t, r = world.things.get(object_id), world.things.get(receptacle_id)
+        if t is None or r is None or t.hidden or carrier(world, t) is not None or t is r:
+            return False
+        if within(world, r, t):
+            return False
+        detach(world, t)
+        attach(world, t, r)
+        for moved in subtree(world, t):
+            moved.position = r.position
+            world.changed.add(moved.object_id)
+        return True
 
     # --- queries -----------------------------------------------------------------
     def cleaned_objects(self) -> frozenset[str]:
