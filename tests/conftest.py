@@ -53,6 +53,13 @@ def replay_mismatches(schedule: Any, scene: Any, team: Any, force_action: bool, 
             for e, s in zip(executed, scripted, strict=True) if e[3] != s[3]]
 
 
+REPLAYED: list[str] = []  # one entry per executed plan whose plan.py was replayed (the count is reported)
+
+
+def pytest_terminal_summary(terminalreporter: Any) -> None:
+    terminalreporter.write_line(f"plan.py replayed exactly what --execute did for {len(REPLAYED)} executed plans")
+
+
 @pytest.fixture(autouse=True)
 def _plan_py_replays_every_executed_plan(monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
     """Every plan a test executes in ThorSim through the pipeline or the benchmark (in this process): its
@@ -79,3 +86,4 @@ def _plan_py_replays_every_executed_plan(monkeypatch: pytest.MonkeyPatch) -> Ite
     for schedule, scene, team, force_action, result in executed:
         wrong = replay_mismatches(schedule, scene, team, force_action, result)
         assert not wrong, f"plan.py does not replay the execution on {scene.name}: " + "; ".join(wrong)
+        REPLAYED.append(scene.name)

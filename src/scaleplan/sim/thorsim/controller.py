@@ -6,8 +6,9 @@ the script's path and the script runs in ThorSim, primitive for primitive::
 
     >>> from scaleplan.sim.thorsim.controller import ThorSimController
     >>> c = ThorSimController(scene="kitchen", agentCount=2)
-    >>> c.step(action="GetInteractablePoses", objectId="Fridge|1", agentId=1).metadata["lastActionSuccess"]
-    True
+    >>> event = c.step(action="GetInteractablePoses", objectId="Fridge|-01.60|+00.00|-01.55", agentId=1)
+    >>> event.metadata["lastActionSuccess"], len(event.metadata["actionReturn"])
+    (True, 1)
 
 Like AI2-THOR's, the constructor loads the scene (here from memory or scaleplan's scene library, no
 process is started); ``scenes`` lets a test hand it scenes by name. :func:`replay_plan_script` runs a
