@@ -13,7 +13,8 @@ plan is measured as written. Rows:
 - plans acting inside a closed receptacle (a primitive on an object enclosed in a closed Fridge, Drawer, ...);
 - plans that put an instrument (Knife, ButterKnife) on the floor (DropHandObject);
 - robots used, plans using more than one robot among those with several subtasks, mean makespan, idle
-  robot-steps (team size x makespan - steps);
+  robot-steps (team size x makespan - steps), and makespan / lower bound, the bound being the longest chain of
+  dependent subtasks, each on its fastest robot or coalition (``PlanOutcome.subtask_options``);
 - injected faults (an action refused half way; the robot acting half way stops) recovered: goals met with
   execution repair (verified mode, 2 rounds) against without.
 
@@ -125,6 +126,23 @@ def left_on_or_open(scene: Scene, final: Iterable[Mapping[str, Any]], goals: Ite
     return found
 
 
+def lower_bound(outcome: Any) -> int | None:
+    """The longest dependency chain of subtasks, each at its shortest option's duration."""
+    options = getattr(outcome, "subtask_options", None)
+    if not options:
+        return None
+    shortest = {sid: min(o.duration for o in opts) for sid, opts in options.items() if opts}
+    depends = {s.id: s.depends_on for s in outcome.subtasks}
+    finish: dict[str, int] = {}
+
+    def chain(sid: str) -> int:
+        if sid not in finish:
+            finish[sid] = shortest.get(sid, 0) + max((chain(d) for d in depends.get(sid, ())), default=0)
+        return finish[sid]
+
+    return max((chain(sid) for sid in shortest), default=None)
+
+
 def replays(artefacts: Mapping[str, str], case: Case, records: Any) -> bool | None:
     try:
         from scaleplan.sim.thorsim.controller import replay_plan_script
@@ -170,6 +188,7 @@ def main() -> None:
     robots_used: list[int] = []
     makespans: list[int] = []
     idle: list[int] = []
+    ratios: list[float] = []
     fault_rows = None if options.no_faults else 0
     for case in cases(options.limit):
         n["cases"] += 1
@@ -197,6 +216,9 @@ def main() -> None:
         robots_used.append(used)
         makespans.append(outcome.schedule.makespan)
         idle.append(len(case.team) * outcome.schedule.makespan - len(steps))
+        bound = lower_bound(outcome)
+        if bound:
+            ratios.append(outcome.schedule.makespan / bound)
         if len(outcome.subtasks) > 1:
             n["multi_n"] += 1
             n["multi"] += used > 1
@@ -208,7 +230,7 @@ def main() -> None:
                 for key, value in zip(("faults", "without", "with"), counted, strict=True):
                     n[key] += value
 
-    def mean(values: list[int]) -> str:
+    def mean(values: list[int] | list[float]) -> str:
         return f"{sum(values) / len(values):.2f}" if values else "n/a"
 
     rows = [
@@ -224,6 +246,8 @@ def main() -> None:
         ("plans with several subtasks using >1 robot", f"{n['multi']}/{n['multi_n']}"),
         ("makespan (mean)", mean(makespans)),
         ("idle robot-steps per plan (mean)", mean(idle)),
+        ("makespan / lower bound (mean)", mean(ratios)),
+        ("makespan / lower bound (max)", f"{max(ratios):.2f}" if ratios else "n/a"),
         ("injected faults that took effect", "n/a" if fault_rows is None else str(n["faults"])),
         ("  goals met without execution repair", "n/a" if fault_rows is None else str(n["without"])),
         ("  goals met with execution repair", "n/a" if fault_rows is None else str(n["with"])),
