@@ -13,8 +13,8 @@ plan is measured as written. Rows:
 - plans acting inside a closed receptacle (a primitive on an object enclosed in a closed Fridge, Drawer, ...);
 - plans that put an instrument (Knife, ButterKnife) on the floor (DropHandObject);
 - robots used, plans using more than one robot among those with several subtasks, mean makespan, idle
-  robot-steps (team size x makespan - steps), and makespan / lower bound, the bound being the longest chain of
-  dependent subtasks, each on its fastest robot or coalition (``PlanOutcome.subtask_options``);
+  robot-steps (team size x makespan - steps), and makespan / bound, the bound being the longest subtask on its
+  fastest robot or coalition (``PlanOutcome.subtask_options``; see :func:`lower_bound`);
 - injected faults (an action refused half way; the robot acting half way stops) recovered: goals met with
   execution repair (verified mode, 2 rounds) against without.
 
@@ -127,20 +127,13 @@ def left_on_or_open(scene: Scene, final: Iterable[Mapping[str, Any]], goals: Ite
 
 
 def lower_bound(outcome: Any) -> int | None:
-    """The longest dependency chain of subtasks, each at its shortest option's duration."""
+    """The issue's bound: the longest subtask on its fastest robot or coalition. Each option's duration is the
+    subtask planned alone from the initial state, so a dependent subtask includes what it depends on (chaining
+    them would count that twice); parallel robots can still beat it, so it is a yardstick, not a proof."""
     options = getattr(outcome, "subtask_options", None)
     if not options:
         return None
-    shortest = {sid: min(o.duration for o in opts) for sid, opts in options.items() if opts}
-    depends = {s.id: s.depends_on for s in outcome.subtasks}
-    finish: dict[str, int] = {}
-
-    def chain(sid: str) -> int:
-        if sid not in finish:
-            finish[sid] = shortest.get(sid, 0) + max((chain(d) for d in depends.get(sid, ())), default=0)
-        return finish[sid]
-
-    return max((chain(sid) for sid in shortest), default=None)
+    return max((min(o.duration for o in opts) for opts in options.values() if opts), default=None)
 
 
 def replays(artefacts: Mapping[str, str], case: Case, records: Any) -> bool | None:
@@ -246,8 +239,8 @@ def main() -> None:
         ("plans with several subtasks using >1 robot", f"{n['multi']}/{n['multi_n']}"),
         ("makespan (mean)", mean(makespans)),
         ("idle robot-steps per plan (mean)", mean(idle)),
-        ("makespan / lower bound (mean)", mean(ratios)),
-        ("makespan / lower bound (max)", f"{max(ratios):.2f}" if ratios else "n/a"),
+        ("makespan / bound (mean)", mean(ratios)),
+        ("makespan / bound (max)", f"{max(ratios):.2f}" if ratios else "n/a"),
         ("injected faults that took effect", "n/a" if fault_rows is None else str(n["faults"])),
         ("  goals met without execution repair", "n/a" if fault_rows is None else str(n["without"])),
         ("  goals met with execution repair", "n/a" if fault_rows is None else str(n["with"])),

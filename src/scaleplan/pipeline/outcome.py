@@ -20,7 +20,7 @@ from scaleplan.task import GoalEntry, TerminalAction
 
 if TYPE_CHECKING:
     from scaleplan.graph.filtering import FilteredProblem
-    from scaleplan.pipeline.allocate import Allocation
+    from scaleplan.pipeline.allocate import Allocation, Option
     from scaleplan.scoring.metrics import TaskScore
     from scaleplan.sim.executor import ExecutionResult
     from scaleplan.validator import ValidationResult
@@ -140,6 +140,8 @@ class PlanOutcome:
     filtered: FilteredProblem | None = None
     subtasks: tuple[Subtask, ...] = ()
     allocation: Allocation | None = None
+    subtask_options: Mapping[str, tuple[Option, ...]] = field(default_factory=lambda: MappingProxyType({}))
+    """Per subtask, who could do it and how long it takes (the allocation's choices)."""
     timed_plan: tuple[TimedAction, ...] = ()
     validation: ValidationResult | None = None
     repairs: tuple[Repair, ...] = ()

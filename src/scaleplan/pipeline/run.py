@@ -162,6 +162,7 @@ def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
         choices = {s.id: (Option(by_id[s.id].robots, len(by_id[s.id].steps)),) for s in subtasks
                    if s.id in by_id and by_id[s.id].robots}
         produce = _model_producer(filtered, grounded, by_id)
+    run.update(subtask_options=MappingProxyType(choices))
     try:
         allocation = run.timed(Stage.ALLOCATE, lambda: allocate(
             [AllocationTask(s.id, s.depends_on) for s in subtasks], choices, [r.name for r in team]))
