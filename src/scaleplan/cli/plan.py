@@ -26,6 +26,7 @@ from scaleplan.pipeline.outcome import Mode, PlanOutcome, Stage
 from scaleplan.pipeline.report import outcome_json, render_outcome, write_outputs
 from scaleplan.pipeline.request import Filtering, PlanRequest
 from scaleplan.pipeline.run import plan_instruction
+from scaleplan.pipeline.translate import is_ithor_scene
 from scaleplan.planners.registry import PLANNERS
 from scaleplan.sim.thor import PLATFORMS
 
@@ -123,4 +124,7 @@ def report(outcome: PlanOutcome, out: Path | None, *, as_json: bool, allow_parti
         render_outcome(console, outcome)
         if written:
             console.print(f"[dim]wrote {', '.join(written)} to {out}[/dim]")
+            if "plan.py" in written and not is_ithor_scene(outcome.scene):
+                console.print(f"plan.py is for scaleplan's built-in scene {outcome.scene!r}, which real AI2-THOR "
+                              "does not have: it cannot run on real AI2-THOR (plan on a FloorPlanN scene for that)")
     return exit_code(outcome, allow_partial=allow_partial)

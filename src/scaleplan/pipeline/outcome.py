@@ -21,7 +21,7 @@ from scaleplan.task import GoalEntry, TerminalAction
 
 if TYPE_CHECKING:
     from scaleplan.graph.filtering import FilteredProblem
-    from scaleplan.pipeline.allocate import Allocation
+    from scaleplan.pipeline.allocate import Allocation, Option
     from scaleplan.scoring.metrics import TaskScore
     from scaleplan.sim.executor import ExecutionResult
     from scaleplan.validator import ValidationResult
@@ -122,6 +122,17 @@ class Repair:
 
 
 @dataclass(frozen=True)
+class ExecutionRepair:
+    """One execution repair (verified mode): the failure seen, in words, what was observed and done."""
+
+    failure: str
+    stopped: tuple[str, ...]
+    set_aside: tuple[str, ...]
+    result: str
+    replanned_steps: int = 0
+
+
+@dataclass(frozen=True)
 class StageFailure:
     stage: Stage
     message: str
@@ -139,12 +150,15 @@ class PlanOutcome:
     filtered: FilteredProblem | None = None
     subtasks: tuple[Subtask, ...] = ()
     allocation: Allocation | None = None
+    subtask_options: Mapping[str, tuple[Option, ...]] = field(default_factory=lambda: MappingProxyType({}))
+    """Per subtask, who could do it and how long it takes (the allocation's choices)."""
     timed_plan: tuple[TimedAction, ...] = ()
     validation: ValidationResult | None = None
     repairs: tuple[Repair, ...] = ()
     schedule: Schedule | None = None
     execution: ExecutionResult | None = None
     score: TaskScore | None = None
+    execution_repairs: tuple[ExecutionRepair, ...] = ()
     seconds: Mapping[str, float] = field(default_factory=lambda: MappingProxyType({}))
     model_seconds: float = 0.0
     notes: tuple[str, ...] = ()

@@ -41,6 +41,7 @@ from scaleplan.pipeline.outcome import (
     TimedAction,
 )
 from scaleplan.pipeline.propose import propose_from_goals, propose_offline
+from scaleplan.pipeline.recovery import recover
 from scaleplan.pipeline.relevance import GroundedTask, filter_task, ground_proposal, keep_objects, unfiltered
 from scaleplan.pipeline.repair import repair, validate
 from scaleplan.pipeline.request import Filtering, PlanRequest
@@ -180,6 +181,7 @@ def _plan_instruction(request: PlanRequest, model: ChatModel | None, simulator: 
         choices = {s.id: (Option(by_id[s.id].robots, len(by_id[s.id].steps)),) for s in subtasks
                    if s.id in by_id and by_id[s.id].robots}
         produce = _model_producer(filtered, grounded, by_id)
+    run.update(subtask_options=MappingProxyType(choices))
     try:
         allocation = run.timed(Stage.ALLOCATE, lambda: allocate(
             [AllocationTask(s.id, s.depends_on) for s in subtasks], choices, [r.name for r in team]))
@@ -230,11 +232,12 @@ def _plan_instruction(request: PlanRequest, model: ChatModel | None, simulator: 
         pddl_plan=[(a.time, str(a.action), a.subtask) for a in timed_plan],
         step_subtasks=run.outcome.step_subtasks)
     try:  # the translator re-checks skills and robots: a schedule that slipped past them is a recorded failure
-        document = translate.plan_document(schedule, team, scene.name, about)
+        document, script = run.timed(Stage.TRANSLATE, lambda: translate.translate(
+            schedule, team, scene, force_action=request.force_action, about=about))
     except InputError as exc:
         return run.fail(Stage.TRANSLATE, str(exc)), _calls(artefacts, log)
     artefacts["plan.json"] = json.dumps(document, indent=2, sort_keys=True) + "\n"
-    artefacts["plan.py"] = translate.plan_script(schedule, team, scene.name)
+    artefacts["plan.py"] = script
 
     # execute, score
     if request.execute:
@@ -242,6 +245,15 @@ def _plan_instruction(request: PlanRequest, model: ChatModel | None, simulator: 
         try:
             execution = run.timed(Stage.EXECUTE, lambda: execute(schedule, sim, scene, team,
                                                                  force_action=request.force_action))
+            if request.mode is Mode.VERIFIED and execution.failures and request.max_execution_repairs > 0:
+                def replan(observed: Scene, live: Team) -> PlanOutcome:
+                    return plan_instruction(replace(request, scene=observed, robots=live, execute=False),
+                                            model=model)[0]
+
+                execution, fixes = run.timed(Stage.EXECUTE, lambda: recover(
+                    execution, sim, scene, team, replan, force_action=request.force_action,
+                    max_rounds=request.max_execution_repairs))
+                run.update(execution_repairs=fixes)
         finally:
             sim.close()
         run.update(execution=execution)

@@ -37,13 +37,17 @@ from scaleplan.robots import Robot, Team
 from scaleplan.schedule import Schedule, Step
 from scaleplan.sim.protocol import Simulator
 from scaleplan.sim.resolve import ResolutionError
-from scaleplan.sim.skills import SKILL_RUNNERS, SkillAttempt, SkillFailure, SkillRunner
+from scaleplan.sim.skills import SKILL_RUNNERS, Primitive, SkillAttempt, SkillFailure, SkillRunner
 from scaleplan.world.scene import Scene
 
 
 @dataclass(frozen=True)
 class SkillRecord:
-    """One attempted skill: the step, whether it worked, why not, what it sent, which objects it used."""
+    """One attempted skill: the step, whether it worked, why not, what it sent, which objects it used.
+
+    ``calls`` are the primitives with their arguments (what ``plan.py`` replays); ``lead`` names the robot
+    that sent a joint action for this partner step (which then sent nothing itself).
+    """
 
     step: Step
     success: bool
@@ -54,6 +58,8 @@ class SkillRecord:
     """Where the robot stands after the step (the simulator's agent position), if the simulator says."""
     state_after: tuple[tuple[str, tuple[tuple[str, object], ...]], ...] = ()
     """The state fields (:data:`STATE_FIELDS`) of the objects the step used, after its time index."""
+    calls: tuple[Primitive, ...] = ()
+    lead: str = ""
 
     def __post_init__(self) -> None:
         if self.success and self.error:
@@ -136,7 +142,8 @@ def _run_step(
     attempt = SkillAttempt()
 
     def record(success: bool, error: str = "") -> SkillRecord:
-        return SkillRecord(step, success, error, tuple(attempt.primitives), tuple(attempt.object_ids))
+        return SkillRecord(step, success, error, tuple(attempt.primitives), tuple(attempt.object_ids),
+                           calls=tuple(attempt.calls))
 
     refusal = _refusal(step, robots)
     if refusal:
@@ -205,7 +212,8 @@ def _run_time_index(
         lead_record = done[step]
         for partner in partners:
             error = "" if lead_record.success else f"joint {step.skill} led by {lead.name}: {lead_record.error}"
-            done[partner] = SkillRecord(partner, lead_record.success, error, (), lead_record.object_ids)
+            done[partner] = SkillRecord(partner, lead_record.success, error, (), lead_record.object_ids,
+                                        lead=step.robot)
     used = {oid for record in done.values() for oid in record.object_ids}
     after = {str(o["objectId"]): _state_of(o) for o in runner.objects() if o["objectId"] in used} if used else {}
 
@@ -231,14 +239,15 @@ def _snapshot(meta: Mapping[str, object]) -> Mapping[str, object]:
 
 
 def execute(
-    schedule: Schedule, sim: Simulator, scene: Scene, team: Team, *, force_action: bool = True
+    schedule: Schedule, sim: Simulator, scene: Scene, team: Team, *, force_action: bool = True, reset: bool = True
 ) -> ExecutionResult:
-    """Reset ``sim`` to ``scene`` and run ``schedule`` with ``team`` (robot i = agent i).
+    """Reset ``sim`` to ``scene`` and run ``schedule`` with ``team`` (robot i = agent i); with
+    ``reset=False``, go on from the simulator's current state (an execution repair's continuation).
 
     Raises SimulatorError only when the simulator cannot host the team (fewer agents
     than robots); everything that goes wrong during the episode is recorded.
     """
-    event = sim.reset(scene)
+    event = sim.reset(scene) if reset else sim.last_event
     if len(event.events) < len(team):
         raise SimulatorError(
             f"the simulator has {len(event.events)} agent(s) but the team has {len(team)} robots: "
@@ -251,6 +260,10 @@ def execute(
     records: list[SkillRecord] = []
     for time in sorted({s.time for s in ordered}):
         records += _run_time_index(runner, tuple(s for s in ordered if s.time == time), robots)
+    return ExecutionResult(tuple(records), final_objects(sim), frozenset(sim.cleaned_objects()), starts)
+
+
+def final_objects(sim: Simulator) -> tuple[Mapping[str, object], ...]:
+    """Read-only copies of every object's metadata as the simulator reports it now."""
     objects = sim.last_event.metadata.get("objects", [])
-    final = tuple(_snapshot(o) for o in objects if isinstance(o, Mapping))
-    return ExecutionResult(tuple(records), final, frozenset(sim.cleaned_objects()), starts)
+    return tuple(_snapshot(o) for o in objects if isinstance(o, Mapping))
