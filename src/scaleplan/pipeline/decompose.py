@@ -161,6 +161,19 @@ def plan_options(filtered: FilteredProblem, hp: HouseholdProblem, team: Team, su
     return SubtaskOptions(subtask.id, tuple(found), "" if found else last)
 
 
+def _ancestors(subtask_id: str, subtasks: list[Subtask]) -> set[str]:
+    """Every subtask that ``subtask_id`` waits for, directly or through others."""
+    by_id = {s.id: s for s in subtasks}
+    seen: set[str] = set()
+    todo = list(by_id[subtask_id].depends_on) if subtask_id in by_id else []
+    while todo:
+        current = todo.pop()
+        if current not in seen:
+            seen.add(current)
+            todo += list(by_id[current].depends_on) if current in by_id else []
+    return seen
+
+
 def decompose_offline(task: GroundedTask, proposal: Proposal, filtered: FilteredProblem, team: Team, *,
                       planner: str = "builtin", timeout: float = 30.0, solver: SubtaskSolver | None = None
                       ) -> tuple[tuple[Subtask, ...], dict[str, SubtaskOptions]]:
@@ -184,7 +197,10 @@ def decompose_offline(task: GroundedTask, proposal: Proposal, filtered: Filtered
                 subtask = replace(subtask, depends_on=tuple(sorted(set(subtask.depends_on) | set(earlier))))
         best = found.best_plan()
         touched[subtask.id] = touched_objects(hp, best, robot_names)
-        overlap = [s.id for s in subtasks[:i] if touched[s.id] & touched[subtask.id]]
+        # sharing objects orders two subtasks by position, unless the instruction already orders them the
+        # other way ("put it on the plate once the plate's been washed"): never make a cycle
+        overlap = [s.id for s in subtasks[:i] if touched[s.id] & touched[subtask.id]
+                   and subtask.id not in _ancestors(s.id, subtasks)]
         subtasks[i] = replace(subtask, depends_on=tuple(sorted(set(subtask.depends_on) | set(overlap))))
         options[subtask.id] = found
         sequential_state = apply_all(filtered.domain, sequential_state, best)

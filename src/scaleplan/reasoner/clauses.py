@@ -76,6 +76,7 @@ class RawClause:
     tokens: tuple[str, ...]
     link: Link
     parallel_marked: bool = False  # "... at the same time" inside the clause
+    source: str = ""  # the words as written (for matching household knowledge)
 
 
 def tokenize(text: str) -> tuple[str, ...]:

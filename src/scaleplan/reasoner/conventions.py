@@ -99,13 +99,38 @@ def placement_target(type_name: str, present: frozenset[str]) -> str:
 
 
 def contain(receptacle: str, items: tuple[str, ...], num: int | None) -> Realized:
-    """Y contains X: one entry, one PutObject per item (a count or an 'any k of' choice)."""
+    """Y contains X: one entry, one PutObject per item (a count or an 'any k of' choice).
+
+    A thing that cannot be carried, or that AI2-THOR never lets into that receptacle, is not a goal:
+    it is reported ("put Window on CoffeeTable (Window cannot be picked up)")."""
+    refused = [t for t in dict.fromkeys(items) if _cannot_place(t, receptacle)]
+    if refused:
+        items = tuple(t for t in items if t not in refused)
+        failed = tuple(f"put {t} in/on {receptacle} ({_why_not(t, receptacle)})" for t in refused)
+        rest = contain(receptacle, items, num if num is None or num <= len(items) else None)
+        return Realized(rest.goals, rest.actions, rest.notes, failed + rest.failed)
     if not items:
         return Realized()
     num = None if num is not None and num >= len(items) else num
     goal = GoalEntry(receptacle, items, None, num)
     chosen = items if num is None else items[:num]
     return Realized((goal,), tuple(TerminalAction("PutObject", (item, receptacle)) for item in chosen))
+
+
+def _cannot_place(item: str, receptacle: str) -> bool:
+    from scaleplan.world import knowledge
+
+    if knowledge.canonical_type(item) is None or knowledge.canonical_type(receptacle) is None:
+        return False  # unknown to the object knowledge: left to later stages
+    return not knowledge.object_type(item).pickupable or not knowledge.can_place(item, receptacle, force=True)
+
+
+def _why_not(item: str, receptacle: str) -> str:
+    from scaleplan.world import knowledge
+
+    if not knowledge.object_type(item).pickupable:
+        return f"{item} cannot be picked up"
+    return f"AI2-THOR does not let a {item} into a {receptacle}"
 
 
 def simple_state(intent: Intent, type_name: str, times: int = 1) -> Realized:

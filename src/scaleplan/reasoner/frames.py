@@ -100,6 +100,7 @@ class Frame:
     alternative: tuple[str, ...] = ()  # the words if ``ambiguous`` is where the object is, not where it goes
     ambiguous: tuple[str, str, str] | None = None
     condition: tuple[str, ...] = ()  # a state asked for before this request ("once the TV is on, ...")
+    source: str = ""  # the request's words as written
 
 
 def known_verb(word: str) -> bool:
@@ -212,7 +213,8 @@ def read_frames(text: str, similar_verb: Callable[[str], str | None] | None = No
         if not predicates:
             words = tuple(w for t in sentence for w in tokenize(t.text) if w not in (",", "."))
             if words:
-                frames.append(Frame(words, Link.START if not frames else Link.UNORDERED))
+                frames.append(Frame(words, Link.START if not frames else Link.UNORDERED,
+                                    source="".join(t.text_with_ws for t in sentence).strip()))
             continue
         owned: dict[int, list[Any]] = {p.i: [] for p in predicates}
         for token in sentence:
@@ -350,7 +352,8 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
     if front:
         words = (verb, *(w for w in words if w != verb))
     other = _words(tokens, drop | alternative, predicate, verb, negated) if ambiguous else ()
-    return Frame(words, Link.SEQUENTIAL if waits else Link.UNORDERED, negated=negated, predicate=verb,
+    source = "".join(t.text_with_ws for t in sorted(tokens, key=lambda t: t.i)).strip()
+    return Frame(words, Link.SEQUENTIAL if waits else Link.UNORDERED, negated=negated, predicate=verb, source=source,
                  locatives=tuple(locatives), notes=tuple(notes), alternative=other, ambiguous=ambiguous,
                  condition=condition)
 

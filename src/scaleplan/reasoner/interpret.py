@@ -130,7 +130,8 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
         notes += said
         readings.append(reading)
         lost_by_clause.append(lost)
-    readings = _with_needs(text, readings, lost_by_clause, scene_types, present, notes)
+    readings = _left_out(raw, readings, reader, notes)
+    readings = _with_needs(text, readings, [c.source for c in raw], lost_by_clause, scene_types, present, notes)
     ungrounded = [w for lost in lost_by_clause for w in lost]
     readings = [_with_clearing(r, i, context, scene_types) for i, r in enumerate(readings)]
     readings = _placed_once(readings, context)
@@ -205,24 +206,26 @@ def _clauses(frames: Sequence[Frame]) -> list[RawClause]:
             link = frame.link if k == 0 else piece.link
             out.append(RawClause(piece.tokens, Link.START if not out else
                                  (Link.UNORDERED if link == Link.START else link),
-                                 frame.parallel or piece.parallel_marked))
+                                 frame.parallel or piece.parallel_marked, frame.source))
     return out
 
 
-def _with_needs(text: str, readings: list[ClauseReading], lost: list[list[str]], scene_types: Sequence[str] | Scene,
-                present: frozenset[str], notes: list[str]) -> list[ClauseReading]:
+def _with_needs(text: str, readings: list[ClauseReading], sources: Sequence[str], lost: list[list[str]],
+                scene_types: Sequence[str] | Scene, present: frozenset[str], notes: list[str]) -> list[ClauseReading]:
     """Wishes and situations ("I'm off to bed", "guests at eight"): goals from household knowledge.
 
     A clause that asked for nothing is read against the knowledge; when no clause asked for anything,
     the whole instruction is. What the knowledge explains is no longer counted as not understood."""
     readings = list(readings)
-    empty = [i for i, r in enumerate(readings) if not r.goals and not r.actions and (r.intent is None or lost[i])]
+    # a clause that asked for nothing, or asked to "make" something the reader does not know ("make a sandwich")
+    empty = [i for i, r in enumerate(readings) if not r.goals and not r.actions and
+             (r.intent is None or (r.intent == Intent.MAKE.value and lost[i]))]
     if not empty:
         return readings
     whole = len(empty) == len(readings) or not any(r.goals or r.actions for r in readings)
     if whole:
         empty = list(range(len(readings)))
-    targets = [(empty, text)] if whole else [([i], readings[i].text) for i in empty]
+    targets = [(empty, text)] if whole else [([i], sources[i] or readings[i].text) for i in empty]
     asked = [g for r in readings for g in r.goals]
     for clauses, words in targets:
         needs = read_needs(words, scene_types)
@@ -284,6 +287,28 @@ def _with_clearing(reading: ClauseReading, position: int, context: Discourse,
     return replace(reading, goals=goals, actions=(*reading.actions, *moves))
 
 
+def _left_out(raw: Sequence[RawClause], readings: list[ClauseReading], reader: ObjectReader,
+              notes: list[str]) -> list[ClauseReading]:
+    """"Put the fruit in the fridge, but leave the apple out": what is left out is taken from the request before."""
+    out = list(readings)
+    for i, clause in enumerate(raw):
+        words = list(clause.tokens)
+        if i == 0 or not words or words[0] not in ("leave", "keep") or "out" not in words[1:]:
+            continue
+        spared = {t for g in reader.read(words[1 : words.index("out", 1)]).groups for t in g.items}
+        previous = out[i - 1]
+        if not spared or not any(spared & set(g.contains) for g in previous.goals):
+            continue
+        goals = tuple(replace(g, contains=tuple(c for c in g.contains if c not in spared), num_contains=None)
+                      if g.contains else g for g in previous.goals)
+        out[i - 1] = replace(previous, goals=tuple(g for g in goals if g.contains or g.state is not None),
+                             actions=tuple(a for a in previous.actions
+                                           if not (a.skill == "PutObject" and a.args[0] in spared)))
+        out[i] = replace(readings[i], goals=(), actions=())
+        notes.append(f"'{' '.join(words)}': {', '.join(sorted(spared))} left out of the request before")
+    return out
+
+
 def _placed_once(readings: list[ClauseReading], context: Discourse) -> list[ClauseReading]:
     """"Tidy the table: the food into the fridge, ...": a thing the instruction places itself is not
     also moved to where it usually belongs."""
@@ -340,8 +365,8 @@ def _with_purposes(clauses: Sequence[RawClause]) -> list[RawClause]:
         main, purpose = tokens[:cut], tokens[cut + 1 :]
         if len(purpose) == 1:
             purpose = (*purpose, "it")
-        out.append(RawClause(main, clause.link, clause.parallel_marked))
-        out.append(RawClause(purpose, Link.SEQUENTIAL, clause.parallel_marked))
+        out.append(RawClause(main, clause.link, clause.parallel_marked, clause.source))
+        out.append(RawClause(purpose, Link.SEQUENTIAL, clause.parallel_marked, clause.source))
     return out
 
 
