@@ -3,6 +3,9 @@
 A category is a general membership list (ordinary English usage over AI2-THOR's
 types) and/or a rule over the object knowledge's capability flags
 (:mod:`scaleplan.world.knowledge`), intersected with the types in the scene.
+The categories, their English names, members and rules are data, in
+``reasoner/data/categories.yaml``, loaded and checked once at import; this
+module holds the mechanism.
 
 >>> members("fruit", ("Apple", "Tomato", "Fridge", "Lettuce"))
 ('Apple',)
@@ -17,7 +20,16 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
+from typing import Any
 
+from scaleplan.reasoner.lexicon import (
+    VocabularyError,
+    as_mapping,
+    as_types,
+    as_word,
+    as_words,
+    read_data,
+)
 from scaleplan.world import knowledge
 from scaleplan.world.knowledge import ObjectType
 
@@ -33,78 +45,83 @@ class Category:
     with_pieces: bool = True
 
 
-def _set(text: str) -> frozenset[str]:
-    return frozenset(text.split())
+@dataclass(frozen=True)
+class FlagRule:
+    """A category rule over an :class:`ObjectType`'s true/false facts: every one of ``all_of``, and at least
+    one of ``any_of`` when it is not empty.
+
+    >>> FlagRule(("pickupable",), ("sliceable", "cookable"))(knowledge.object_type("Apple"))
+    True
+    """
+
+    all_of: tuple[str, ...]
+    any_of: tuple[str, ...] = ()
+
+    def __call__(self, info: ObjectType) -> bool:
+        return all(getattr(info, f) for f in self.all_of) and (
+            not self.any_of or any(getattr(info, f) for f in self.any_of))
 
 
-CATEGORIES: Mapping[str, Category] = MappingProxyType(
-    {
-        c.name: c
-        for c in (
-            Category("fruit", _set("Apple")),
-            Category("vegetable", _set("Lettuce Potato Tomato")),
-            Category("produce", _set("Apple Lettuce Potato Tomato")),
-            Category("food", rule=lambda t: t.pickupable and (t.sliceable or t.cookable or t.is_food)),
-            Category("cutlery", _set("Fork Spoon Knife ButterKnife")),
-            Category("utensil", _set("Fork Spoon Knife ButterKnife Spatula Ladle")),
-            Category("dish", _set("Plate Bowl Cup Mug")),
-            Category("dirty dish", rule=lambda t: t.dirtyable and t.pickupable),
-            Category("cookware", _set("Pot Pan Kettle")),
-            Category("drinkware", _set("Cup Mug")),
-            Category("electronic", _set("CellPhone Laptop Desktop Television RemoteControl AlarmClock")),
-            Category("appliance", _set("Fridge Microwave Toaster CoffeeMachine StoveBurner Television VacuumCleaner")),
-            Category("kitchen appliance", _set("Fridge Microwave Toaster CoffeeMachine StoveBurner")),
-            Category("heating appliance", rule=lambda t: t.heat_source),
-            Category("school supply", _set("Pen Pencil Book")),
-            Category("writing instrument", _set("Pen Pencil")),
-            Category("reading material", _set("Book Newspaper")),
-            Category("sports equipment", _set("BaseballBat BasketBall TennisRacket Dumbbell")),
-            Category("toy", _set("TeddyBear BasketBall")),
-            Category("toiletry", _set("SoapBar SoapBottle ToiletPaper Towel HandTowel TissueBox")),
-            Category("cleaning supply", _set("DishSponge SprayBottle ScrubBrush Cloth Plunger SoapBottle")),
-            Category("condiment", _set("SaltShaker PepperShaker")),
-            Category("recyclable", _set("Bottle WineBottle Newspaper AluminumFoil")),
-            Category("trash", _set("AluminumFoil Newspaper PaperTowelRoll Bottle WineBottle")),
-            Category("decoration", _set("Statue Vase Painting Poster RoomDecor TableTopDecor Candle HousePlant")),
-            Category("furniture", _set("Sofa ArmChair Chair Bed Desk DiningTable CoffeeTable SideTable Dresser Shelf "
-                                       "ShelvingUnit TVStand Ottoman Stool Footstool")),
-            Category("container", rule=lambda t: t.pickupable and t.receptacle),
-            Category("fragile", rule=lambda t: t.pickupable and t.breakable),
-            Category("light source", _set("DeskLamp FloorLamp LightSwitch Candle")),
-            Category("valuable", _set("CreditCard Watch KeyChain CellPhone")),
-            Category("drink", _set("Bottle WineBottle")),
-            Category("bottle", _set("Bottle WineBottle SoapBottle SprayBottle")),
-            Category("device", rule=lambda t: t.toggleable and t.breakable),
-            Category("seasoning", _set("SaltShaker PepperShaker")),
-        )
-    }
-)
+def _flags() -> frozenset[str]:
+    """The facts a rule may test: ObjectType's true/false attributes (pickupable, receptacle, ..., is_food)."""
+    sample = ObjectType("Sample")
+    return frozenset(n for n in dir(sample) if not n.startswith("_") and isinstance(getattr(sample, n), bool))
 
+
+_FLAGS = _flags()
+
+
+def _as_rule(value: Any, source: str, where: str) -> FlagRule:
+    spec = as_mapping(value, source, where)
+    if not {"all"} <= set(spec) <= {"all", "any"}:
+        raise VocabularyError(f"{source}: {where}: expected all: [flags] and optionally any: [flags]")
+    flags = {key: as_words(spec.get(key, []), source, f"{where} {key}") for key in ("all", "any")}
+    for flag in (*flags["all"], *flags["any"]):
+        if flag not in _FLAGS:
+            raise VocabularyError(f"{source}: {where}: unknown flag {flag!r} (one of {', '.join(sorted(_FLAGS))})")
+    return FlagRule(flags["all"], flags["any"])
+
+
+def load_categories(text: str | None = None, *,
+                    source: str = "categories.yaml") -> tuple[Mapping[str, Category], Mapping[str, str]]:
+    """Categories by name and English phrases -> category name, from ``text`` (the shipped
+    ``reasoner/data/categories.yaml`` when None).
+
+    >>> from scaleplan.reasoner.lexicon import data_text
+    >>> try:
+    ...     load_categories(data_text("categories.yaml").replace("[Apple]", "[Appel]"))
+    ... except VocabularyError as error:
+    ...     print(error)
+    categories.yaml: category 'fruit' members: unknown object type 'Appel'; did you mean Apple?
+    """
+    categories: dict[str, Category] = {}
+    names: dict[str, str] = {}
+    for key, value in as_mapping(read_data(source, text), source, "file").items():
+        name = as_word(key, source, "file", phrase=True)
+        where = f"category {name!r}"
+        spec = as_mapping(value, source, where)
+        unknown = sorted(map(str, set(spec) - {"names", "members", "rule", "with_pieces"}))
+        if unknown or not {"members", "rule"} & set(spec):
+            raise VocabularyError(f"{source}: {where}: needs members, a rule or both (keys: names, members, rule, "
+                                  f"with_pieces{'; unknown: ' + ', '.join(unknown) if unknown else ''})")
+        for phrase in as_words(spec.get("names", []), source, f"{where} names", phrase=True):
+            if phrase in names:
+                raise VocabularyError(f"{source}: {where} names: {phrase!r} already names {names[phrase]!r}")
+            names[phrase] = name
+        with_pieces = spec.get("with_pieces", True)
+        if not isinstance(with_pieces, bool):
+            raise VocabularyError(f"{source}: {where} with_pieces: expected true or false, got {with_pieces!r}")
+        listed = as_types(spec["members"], source, f"{where} members") if "members" in spec else ()
+        rule = _as_rule(spec["rule"], source, f"{where} rule") if "rule" in spec else None
+        categories[name] = Category(name, frozenset(listed), rule, with_pieces)
+    return MappingProxyType(categories), MappingProxyType(names)
+
+
+_LOADED = load_categories()
+#: Categories by name (singular).
+CATEGORIES: Mapping[str, Category] = _LOADED[0]
 #: English phrases -> category (singular; the noun index reduces plurals before lookup).
-CATEGORY_NAMES: Mapping[str, str] = MappingProxyType(
-    {
-        "fruit": "fruit", "vegetable": "vegetable", "veggie": "vegetable", "veg": "vegetable",
-        "produce": "produce", "food": "food", "grocery": "food", "ingredient": "food", "edible": "food",
-        "cutlery": "cutlery", "silverware": "cutlery", "flatware": "cutlery", "eating utensil": "cutlery",
-        "utensil": "utensil", "kitchen utensil": "utensil", "dish": "dish", "dishware": "dish", "crockery": "dish",
-        "tableware": "dish", "dinnerware": "dish", "dirty dish": "dirty dish", "cookware": "cookware",
-        "drinkware": "drinkware", "electronic": "electronic", "electronics": "electronic", "gadget": "electronic",
-        "electronic device": "electronic", "device": "device", "appliance": "appliance",
-        "kitchen appliance": "kitchen appliance", "heating appliance": "heating appliance",
-        "heat source": "heating appliance", "heater": "heating appliance", "school supply": "school supply",
-        "school supplies": "school supply", "stationery": "school supply", "office supply": "school supply",
-        "office supplies": "school supply", "writing instrument": "writing instrument",
-        "writing utensil": "writing instrument", "reading material": "reading material",
-        "sports equipment": "sports equipment", "sport equipment": "sports equipment", "toy": "toy",
-        "toiletry": "toiletry", "toiletries": "toiletry", "cleaning supply": "cleaning supply",
-        "cleaning supplies": "cleaning supply", "cleaning product": "cleaning supply", "condiment": "condiment",
-        "spice": "seasoning", "seasoning": "seasoning", "recyclable": "recyclable", "recycling": "recyclable",
-        "litter": "trash", "junk": "trash", "waste": "trash", "decoration": "decoration", "decor": "decoration",
-        "furniture": "furniture", "container": "container", "fragile": "fragile", "breakable": "fragile",
-        "light source": "light source", "valuable": "valuable", "valuables": "valuable", "drink": "drink",
-        "beverage": "drink", "bottle": "bottle",
-    }
-)
+CATEGORY_NAMES: Mapping[str, str] = _LOADED[1]
 
 TypeFacts = Callable[[str], ObjectType | None]
 

@@ -1,10 +1,13 @@
 """Noun phrases -> the scene's object types.
 
 Names come first from the type names themselves (CamelCase split, and joined:
-``DishSponge`` answers to "dish sponge" and "dishsponge"), then from a table of
-general English synonyms, each listing candidate types in order of preference
-(the first one present in the scene wins). Plurals are reduced to the singular
-before lookup.
+``DishSponge`` answers to "dish sponge" and "dishsponge"), then from general
+English synonyms, each listing candidate types in order of preference (the first
+one present in the scene wins), then from category names (:mod:`categories`).
+Plurals are reduced to the singular before lookup. The synonyms, the words for
+pieces, the irregular plurals and the synonyms that are plural are data, in
+``reasoner/data/names.yaml``, loaded and checked once at import; this module
+holds the mechanism.
 
 >>> index = NounIndex(("Fridge", "Apple", "DishSponge", "GarbageCan", "CounterTop"))
 >>> [m.types for m in index.mentions("the dish sponge and two apples".split())]
@@ -24,102 +27,63 @@ from functools import cache
 from types import MappingProxyType
 
 from scaleplan.reasoner.categories import CATEGORY_NAMES
+from scaleplan.reasoner.lexicon import (
+    VocabularyError,
+    as_mapping,
+    as_sections,
+    as_types,
+    as_word,
+    as_words,
+    read_data,
+)
 
 _CAMEL = re.compile(r"[A-Z]+(?=[A-Z][a-z]|$)|[A-Z]?[a-z]+|[0-9]+")
 
+
+@dataclass(frozen=True)
+class Names:
+    """The contents of ``names.yaml``, as this module exports them (``SYNONYMS``, ``PIECE_WORDS``)."""
+
+    synonyms: Mapping[str, tuple[str, ...]]
+    piece_words: frozenset[str]
+    irregular_plurals: Mapping[str, str]
+    plural_synonyms: frozenset[str]
+
+
+def load_names(text: str | None = None, *, source: str = "names.yaml") -> Names:
+    """Parse and check the names (the shipped ``reasoner/data/names.yaml`` when ``text`` is None).
+
+    >>> from scaleplan.reasoner.lexicon import data_text
+    >>> try:
+    ...     load_names(data_text("names.yaml").replace("fridge: [Fridge]", "fridge: [Refrigerator]"))
+    ... except VocabularyError as error:
+    ...     print(error)
+    names.yaml: synonym 'fridge': unknown object type 'Refrigerator'
+    """
+    data = as_sections(read_data(source, text), source,
+                       ("synonyms", "piece_words", "irregular_plurals", "plural_synonyms"))
+    synonyms: dict[str, tuple[str, ...]] = {}
+    for phrase, types in as_mapping(data["synonyms"], source, "synonyms").items():
+        name = as_word(phrase, source, "synonyms", phrase=True)
+        synonyms[name] = as_types(types, source, f"synonym {name!r}")
+    irregular = {as_word(plural, source, "irregular_plurals"): as_word(single, source, f"irregular_plurals {plural!r}")
+                 for plural, single in as_mapping(data["irregular_plurals"], source, "irregular_plurals").items()}
+    plural_synonyms = frozenset(as_words(data["plural_synonyms"], source, "plural_synonyms"))
+    unknown = sorted(plural_synonyms - set(synonyms))
+    if unknown:
+        raise VocabularyError(f"{source}: plural_synonyms: {unknown[0]!r} is no synonym")
+    return Names(synonyms=MappingProxyType(synonyms),
+                 piece_words=frozenset(as_words(data["piece_words"], source, "piece_words")),
+                 irregular_plurals=MappingProxyType(irregular), plural_synonyms=plural_synonyms)
+
+
+_NAMES = load_names()
+
 #: General English names for AI2-THOR types: phrase -> candidate types, preferred first.
-SYNONYMS: Mapping[str, tuple[str, ...]] = MappingProxyType(
-    {
-        "fridge": ("Fridge",), "refrigerator": ("Fridge",), "icebox": ("Fridge",), "freezer": ("Fridge",),
-        "trash": ("GarbageCan",), "trash can": ("GarbageCan",), "trashcan": ("GarbageCan",),
-        "trash bin": ("GarbageCan",), "bin": ("GarbageCan",), "garbage": ("GarbageCan",),
-        "garbage bin": ("GarbageCan",), "waste bin": ("GarbageCan",), "wastebasket": ("GarbageCan",),
-        "waste basket": ("GarbageCan",), "dustbin": ("GarbageCan",), "rubbish bin": ("GarbageCan",),
-        "rubbish": ("GarbageCan",), "litter bin": ("GarbageCan",), "recycling bin": ("GarbageCan",),
-        "tv": ("Television",), "telly": ("Television",), "television set": ("Television",),
-        "tv set": ("Television",), "screen": ("Television",),
-        "light": ("LightSwitch",), "lights": ("LightSwitch",), "light switch": ("LightSwitch",),
-        "switch": ("LightSwitch",), "ceiling light": ("LightSwitch",), "room light": ("LightSwitch",),
-        "lamp": ("DeskLamp", "FloorLamp", "LightSwitch"), "table lamp": ("DeskLamp", "FloorLamp"),
-        "reading lamp": ("DeskLamp", "FloorLamp"), "standing lamp": ("FloorLamp", "DeskLamp"),
-        "couch": ("Sofa",), "settee": ("Sofa",), "armchair": ("ArmChair",), "recliner": ("ArmChair",),
-        "phone": ("CellPhone",), "cellphone": ("CellPhone",), "mobile": ("CellPhone",),
-        "mobile phone": ("CellPhone",), "smartphone": ("CellPhone",), "smart phone": ("CellPhone",),
-        "remote": ("RemoteControl",), "tv remote": ("RemoteControl",), "clicker": ("RemoteControl",),
-        "stove": ("StoveBurner",), "burner": ("StoveBurner",), "stovetop": ("StoveBurner",),
-        "stove top": ("StoveBurner",), "cooktop": ("StoveBurner",), "hob": ("StoveBurner",),
-        "cooker": ("StoveBurner",), "knob": ("StoveKnob",), "stove knob": ("StoveKnob",),
-        "sink": ("SinkBasin", "Sink"), "basin": ("SinkBasin", "BathtubBasin"), "washbasin": ("SinkBasin",),
-        "tub": ("BathtubBasin", "Bathtub"), "bath": ("BathtubBasin", "Bathtub"),
-        "bathtub": ("BathtubBasin", "Bathtub"),
-        "counter": ("CounterTop",), "countertop": ("CounterTop",), "worktop": ("CounterTop",),
-        "table": ("DiningTable", "CoffeeTable", "SideTable", "Desk", "CounterTop"),
-        "kitchen table": ("DiningTable",), "nightstand": ("SideTable",), "night stand": ("SideTable",),
-        "bedside table": ("SideTable",), "end table": ("SideTable",),
-        "cupboard": ("Cabinet",), "closet": ("Cabinet",), "chest of drawers": ("Dresser",),
-        "bureau": ("Dresser",), "bookshelf": ("Shelf", "ShelvingUnit"), "bookcase": ("ShelvingUnit", "Shelf"),
-        "shelves": ("Shelf", "ShelvingUnit"), "shelving": ("ShelvingUnit", "Shelf"),
-        "tv stand": ("TVStand",), "tv table": ("TVStand",), "tv cabinet": ("TVStand",),
-        "loaf": ("Bread",), "bread loaf": ("Bread",), "breadloaf": ("Bread",), "loaf of bread": ("Bread",),
-        "toast": ("BreadSliced",),
-        "sponge": ("DishSponge",), "scrubber": ("ScrubBrush", "DishSponge"), "brush": ("ScrubBrush",),
-        "toilet brush": ("ScrubBrush",),
-        "glass": ("Cup",), "tumbler": ("Cup",), "coffee cup": ("Mug", "Cup"), "teacup": ("Cup", "Mug"),
-        "saucer": ("Plate",),
-        "knife": ("Knife", "ButterKnife"), "kitchen knife": ("Knife",), "butter knife": ("ButterKnife",),
-        "key": ("KeyChain",), "keys": ("KeyChain",), "key ring": ("KeyChain",), "keyring": ("KeyChain",),
-        "computer": ("Laptop", "Desktop"), "notebook computer": ("Laptop",), "pc": ("Desktop", "Laptop"),
-        "desktop computer": ("Desktop",), "monitor": ("Desktop", "Television"),
-        "plant": ("HousePlant",), "houseplant": ("HousePlant",), "potted plant": ("HousePlant",),
-        "flower": ("HousePlant",), "flowers": ("HousePlant",),
-        "cushion": ("Pillow",), "throw pillow": ("Pillow",),
-        "bath towel": ("Towel",), "towel rack": ("TowelHolder",), "towel rail": ("TowelHolder",),
-        "towel bar": ("TowelHolder",), "hand towel rack": ("HandTowelHolder",),
-        "toilet roll": ("ToiletPaper",), "loo roll": ("ToiletPaper",), "tissue roll": ("ToiletPaper",),
-        "toilet paper holder": ("ToiletPaperHanger",), "toilet roll holder": ("ToiletPaperHanger",),
-        "tissue": ("TissueBox",), "tissues": ("TissueBox",), "kleenex": ("TissueBox",),
-        "soap": ("SoapBar", "SoapBottle"), "bar of soap": ("SoapBar",), "liquid soap": ("SoapBottle",),
-        "hand soap": ("SoapBottle", "SoapBar"), "dish soap": ("SoapBottle",), "soap dispenser": ("SoapBottle",),
-        "detergent": ("SoapBottle",), "spray": ("SprayBottle",), "cleaner": ("SprayBottle",),
-        "salt": ("SaltShaker",), "pepper": ("PepperShaker",),
-        "paper towel": ("PaperTowelRoll",), "paper towels": ("PaperTowelRoll",), "kitchen roll": ("PaperTowelRoll",),
-        "foil": ("AluminumFoil",), "tin foil": ("AluminumFoil",), "aluminium foil": ("AluminumFoil",),
-        "bat": ("BaseballBat",), "ball": ("BasketBall",), "basketball": ("BasketBall",),
-        "racket": ("TennisRacket",), "racquet": ("TennisRacket",), "tennis racquet": ("TennisRacket",),
-        "clock": ("AlarmClock",), "alarm": ("AlarmClock",), "wristwatch": ("Watch",),
-        "card": ("CreditCard",), "bank card": ("CreditCard",), "debit card": ("CreditCard",),
-        "disc": ("CD",), "disk": ("CD",), "compact disc": ("CD",), "dvd": ("CD",),
-        "teddy": ("TeddyBear",), "stuffed animal": ("TeddyBear",), "stuffed toy": ("TeddyBear",),
-        "soft toy": ("TeddyBear",), "plush": ("TeddyBear",), "weight": ("Dumbbell",), "weights": ("Dumbbell",),
-        "paper": ("Newspaper",), "magazine": ("Newspaper", "Book"), "novel": ("Book",), "notebook": ("Book",),
-        "sculpture": ("Statue",), "figurine": ("Statue",), "picture": ("Painting",), "artwork": ("Painting",),
-        "painting": ("Painting",), "photo": ("Painting",),
-        "footrest": ("Footstool", "Ottoman"), "pouf": ("Ottoman",),
-        "laundry basket": ("LaundryHamper",), "hamper": ("LaundryHamper",), "laundry bin": ("LaundryHamper",),
-        "wine": ("WineBottle",), "water bottle": ("Bottle",),
-        "vacuum": ("VacuumCleaner",), "hoover": ("VacuumCleaner",),
-        "teapot": ("Kettle",), "tea kettle": ("Kettle",), "saucepan": ("Pot",), "cooking pot": ("Pot",),
-        "frying pan": ("Pan",), "skillet": ("Pan",), "wok": ("Pan",), "spoons": ("Spoon",),
-        "tap": ("Faucet",), "water tap": ("Faucet",), "shower": ("ShowerHead",),
-        "coffee maker": ("CoffeeMachine",), "coffeemaker": ("CoffeeMachine",), "espresso machine": ("CoffeeMachine",),
-        "microwave oven": ("Microwave",), "oven": ("Microwave",),
-        "egg": ("Egg",), "cracked egg": ("EggCracked",), "spud": ("Potato",),
-        "bag": ("GarbageBag",), "trash bag": ("GarbageBag",), "bin bag": ("GarbageBag",),
-        "garbage bag": ("GarbageBag",),
-        "ground": ("Floor",), "dog bed": ("DogBed",), "pet bed": ("DogBed",), "shoes": ("Boots",),
-        "shoe": ("Boots",), "boot": ("Boots",), "lockbox": ("Safe",), "candles": ("Candle",),
-        "shower curtain": ("ShowerCurtain",), "curtain": ("Curtains", "ShowerCurtain"),
-        "blind": ("Blinds",), "door": ("ShowerDoor",), "decoration": ("TableTopDecor", "RoomDecor"),
-        "ornament": ("TableTopDecor", "RoomDecor"),
-    }
-)
-
+SYNONYMS: Mapping[str, tuple[str, ...]] = _NAMES.synonyms
 #: Words that make a sliceable type's pieces ("tomato slices", "sliced bread").
-PIECE_WORDS: frozenset[str] = frozenset({"slice", "sliced", "piece", "chopped", "diced", "cut", "wedge", "cracked",
-                                         "chunk", "half"})
-
-_IRREGULAR = MappingProxyType({"knives": "knife", "leaves": "leaf", "shelves": "shelf", "loaves": "loaf",
-                               "children": "child", "feet": "foot", "mice": "mouse", "dice": "dice"})
+PIECE_WORDS: frozenset[str] = _NAMES.piece_words
+_IRREGULAR = _NAMES.irregular_plurals
 
 
 def split_camel(name: str) -> tuple[str, ...]:
@@ -212,7 +176,7 @@ class NounIndex:
                 if sense is None and size > 1 and normal[i + size - 1][1]:
                     continue
                 if sense is not None:
-                    plural = normal[i + size - 1][1] or tokens[i + size - 1] in ("lights", "keys", "tissues")
+                    plural = normal[i + size - 1][1] or tokens[i + size - 1] in _NAMES.plural_synonyms
                     found.append(Mention(i, i + size, " ".join(tokens[i : i + size]), sense.types,
                                          sense.category, plural=plural))
                     i += size
