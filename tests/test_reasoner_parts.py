@@ -175,3 +175,24 @@ def test_a_negated_clause_after_and_is_left_out_not_obeyed() -> None:
                         ["Apple", "Fridge", "Microwave", "CounterTop"])
     assert [str(a) for a in reading.terminal_actions] == ["PutObject(Apple, Fridge)"]
     assert all(g.name != "Microwave" for g in reading.goals)
+
+
+@pytest.mark.parametrize(
+    ("loader", "file", "old", "new", "message"),
+    [
+        ("vocabulary", "vocabulary.yaml", '[from, "off", out]', "[from, off, out]", "boolean"),
+        ("names", "names.yaml", "fridge: [Fridge]", "fridge: [Refrigerator]", "Refrigerator"),
+        ("categories", "categories.yaml", "members: [Apple]", "members: [Applle]", "Applle"),
+    ],
+)
+def test_broken_vocabulary_files_are_refused(loader: str, file: str, old: str, new: str, message: str) -> None:
+    from scaleplan.reasoner.categories import load_categories
+    from scaleplan.reasoner.lexicon import VocabularyError, data_text, load_vocabulary
+    from scaleplan.reasoner.nouns import load_names
+
+    text = data_text(file)
+    assert old in text
+    load = {"vocabulary": load_vocabulary, "names": load_names, "categories": load_categories}[loader]
+    load(text)  # the shipped file loads
+    with pytest.raises(VocabularyError, match=message):
+        load(text.replace(old, new, 1))
