@@ -333,7 +333,8 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
     intent = VERBS.get(lemma)
     if has_goal_place and (lemma in vocab.placing_verbs or intent is None) and lemma not in PHRASAL_ONLY and \
             intent not in (Intent.PUT, Intent.TRASH, Intent.CHILL, Intent.HEAT, Intent.COOK, Intent.TOAST,
-                           Intent.FILL, Intent.WASH, Intent.SLICE) and not _phrasal(predicate, lemma):
+                           Intent.FILL, Intent.WASH, Intent.SLICE, Intent.SWITCH_ON, Intent.SWITCH_OFF,
+                           Intent.OPEN, Intent.CLOSE) and not _phrasal(predicate, lemma):
         notes.append(f"'{predicate.lower_}' with a place read as 'put'")
         verb = "put"
     elif intent is None and not _phrasal(predicate, lemma) and lemma not in vocab.light_verbs \
@@ -342,6 +343,11 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
         if nearest is not None and nearest != lemma:
             notes.append(f"'{predicate.lower_}' read as '{nearest}' by similarity")
             verb = nearest
+    if lemma in ("want", "like", "need", "prefer", "wish") and any(
+            t.lower_ in STATE_WORDS and t.i > predicate.i and t.dep_ not in ("prep",) for t in tokens) and \
+            any(c.dep_ in ("dobj", "ccomp", "xcomp", "oprd") for c in predicate.children):
+        verb = "make"  # "I'd like the blinds open", "I want the bowl spotless": the state is the request
+        notes.append(f"'{predicate.lower_} ... <state>' read as 'make ... <state>'")
     front = False
     if lemma in vocab.subject_placing and subject is not None and subject.pos_ in ("NOUN", "PROPN", "PRON") and \
             subject.lower_ not in ("i", "we", "you", "u") and goal_pps:
@@ -449,8 +455,11 @@ def _phrasal(predicate: Any, lemma: str) -> bool:
 
 
 def _placing(lemma: str) -> bool:
-    return lemma in vocabulary().placing_verbs or VERBS.get(lemma) in (Intent.PUT, Intent.TRASH, Intent.PICK,
-                                                                       Intent.DROP, Intent.THROW, None)
+    vocab = vocabulary()
+    if lemma in vocab.wrappers or lemma in vocab.light_verbs - vocab.placing_verbs:
+        return False  # "I want the bowl on the table spotless": the table is where the bowl is
+    return lemma in vocab.placing_verbs or VERBS.get(lemma) in (Intent.PUT, Intent.TRASH, Intent.PICK,
+                                                               Intent.DROP, Intent.THROW, None)
 
 
 def _is_goal_prep(token: Any) -> bool:

@@ -536,9 +536,6 @@ def _read_clause(clause: RawClause, position: int, reader: ObjectReader, present
         lost.append(verb)
     if intent is None:
         intent = _verbless_intent(objects, destination, states, position, context)
-    if intent == Intent.SWITCH_ON and objects.groups and all(t in conv.STOVE_VESSELS for g in objects.groups
-                                                             for t in g.items):
-        intent = Intent.HEAT  # "put the kettle on": a kettle is not switched, it is heated
     if intent == Intent.MAKE and destination is None and not states and objects.groups and all(
             conv.cookable_form(t) is not None and conv.has_flag(t, "pickupable") for g in objects.groups
             for t in g.items):
@@ -546,6 +543,9 @@ def _read_clause(clause: RawClause, position: int, reader: ObjectReader, present
     if intent in (Intent.MAKE, Intent.PUT, Intent.PICK) and destination is None and states:
         intent = conv.STATE_INTENT[GoalState(states[-1])]
         explicit_cold = explicit_cold or states[-1] == "COLD"
+    if intent == Intent.SWITCH_ON and objects.groups and all(t in conv.STOVE_VESSELS for g in objects.groups
+                                                             for t in g.items):
+        intent = Intent.HEAT  # "put the kettle on": a kettle is not switched, it is heated
     if intent == Intent.PUT and destination is None and (source or verb in _HAND_OVER) and not states:
         intent = Intent.PICK  # "take the apple out of the fridge", "bring me an apple"
     if intent in (Intent.PICK, Intent.TRASH, Intent.THROW) and destination is not None:

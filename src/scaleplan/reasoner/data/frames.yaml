@@ -59,7 +59,7 @@ placing_verbs: [drop, throw, toss, chuck, pop, stick, shove, slip, tuck, bung, p
                 lock, belong, live, go, store, keep, file, shelve, pile, heap, nestle, perch, wedge]
 
 # Verbs whose subject is the thing placed: "the cutlery goes in the drawer", "it lives on the sofa".
-subject_placing: [go, belong, live, sit, stay, stand, rest, lie]
+subject_placing: [go, belong, live, sit, stay, stand, rest, lie, end]
 
 # Prepositions (one or two words) naming where something goes.
 goal_prepositions: [in, into, inside, "on", onto, upon, to, under, beneath, underneath, atop, within, beside, near,
