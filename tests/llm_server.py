@@ -2,8 +2,11 @@
 
 It listens on 127.0.0.1 on an ephemeral port and answers ``POST /v1/chat/completions``
 with the next :class:`Reply` of its script (or a function of the request body). Every
-request body and its headers are recorded. Hanging replies wait on an event that
-``stop()`` sets, so the server always shuts down promptly.
+request body and its headers are recorded. Hanging and dripping replies wait on an event
+that ``stop()`` sets and never last more than ``MAX_HANG_S``, so the server always shuts down
+promptly. :data:`FAULTS` names one misbehaving reply per server fault (bodies that are not
+JSON, truncated or nested 100 000 deep, ``Retry-After: nan``, a drip, a huge body, a redirect
+to another origin, an answer echoing the API key).
 
     with ChatServer([Reply.json({"ok": True})]) as server:
         model = OpenAIChatModel("m", base_url=server.url, api_key="k")
@@ -14,6 +17,7 @@ from __future__ import annotations
 import json
 import socket
 import threading
+import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
@@ -35,6 +39,9 @@ class Reply:
     usage: tuple[int, int] = (11, 7)
     raw: bytes = b""  # a body sent as is (with raw_type), instead of a chat completion
     raw_type: str = "text/html"
+    drip_s: float = 0.0  # send the body one byte at a time, this many seconds apart (bounded by MAX_HANG_S)
+    huge_bytes: int = 0  # send a body of this many bytes (a JSON string that never ends)
+    echo_key: bool = False  # "{key}" in the content becomes the API key the request carried
 
     @classmethod
     def json(cls, value: Any) -> Reply:
@@ -55,6 +62,48 @@ class Reply:
     @classmethod
     def hang(cls, seconds: float) -> Reply:
         return cls(hang_s=min(seconds, MAX_HANG_S), content="{}")
+
+    @classmethod
+    def body(cls, data: bytes, kind: str = "application/json") -> Reply:
+        """A 200 reply whose body is ``data`` as is (not JSON, truncated JSON, deep nesting...)."""
+        return cls(raw=data, raw_type=kind)
+
+    @classmethod
+    def drip(cls, every_s: float, content: str = "{}") -> Reply:
+        return cls(drip_s=every_s, content=content)
+
+    @classmethod
+    def huge(cls, size: int) -> Reply:
+        return cls(huge_bytes=size)
+
+    @classmethod
+    def redirect(cls, location: str, status: int = 307) -> Reply:
+        return cls(status=status, error="moved", headers=(("Location", location),))
+
+
+FAULTS: dict[str, Reply] = {
+    "not-json": Reply.body(b"<html>this is not JSON</html>"),
+    "truncated-json": Reply.body(b'{"id": "chatcmpl-1", "object": "chat.completion", "choices": [{"index": 0, "mess'),
+    "deep-envelope": Reply.body(b"[" * 100_000 + b"]" * 100_000),
+    "deep-answer": Reply.text("[" * 100_000 + "]" * 100_000),
+    "empty-body": Reply.body(b""),
+    "null-choices": Reply.body(b'{"choices": null}'),
+    "retry-after-nan": Reply.failure(429, "slow down", Retry_After="nan"),
+    "retry-after-inf": Reply.failure(429, "slow down", Retry_After="inf"),
+    "retry-after-negative": Reply.failure(503, "busy", Retry_After="-5"),
+    "status-500": Reply.failure(500, "boom"),
+    "drip": Reply.drip(0.5),
+    "huge-body": Reply.huge(64 * 1024 * 1024),
+    "redirect-other-origin": Reply.redirect("http://127.0.0.2:9/v1/chat/completions"),
+    "echo-key": Reply(content='{"key": "{key}"}', echo_key=True),
+    "hang": Reply.hang(MAX_HANG_S),
+}
+"""One reply per server fault, by name (each repeated for every request by :func:`always`)."""
+
+
+def always(reply: Reply) -> Callable[[dict[str, Any]], Reply]:
+    """A behaviour that gives ``reply`` to every request."""
+    return lambda body: reply
 
 
 Behaviour = Sequence[Reply] | Callable[[dict[str, Any]], Reply]
@@ -117,6 +166,10 @@ class ChatServer:
     def wait(self, seconds: float) -> None:
         self._stop.wait(seconds)
 
+    @property
+    def stopped(self) -> bool:
+        return self._stop.is_set()
+
 
 def _handler_for(owner: ChatServer) -> type[BaseHTTPRequestHandler]:
     class Handler(BaseHTTPRequestHandler):
@@ -142,10 +195,16 @@ def _handler_for(owner: ChatServer) -> type[BaseHTTPRequestHandler]:
             if reply.status != 200:
                 self._send(reply.status, {"error": {"message": reply.error, "type": "scripted"}}, reply.headers)
                 return
-            if reply.raw:
+            if reply.raw or reply.raw_type == "application/json":
                 self._send_bytes(200, reply.raw, reply.raw_type, reply.headers)
                 return
-            message: dict[str, Any] = {"role": "assistant", "content": reply.content}
+            if reply.huge_bytes:
+                self._send_huge(reply.huge_bytes)
+                return
+            content = reply.content
+            if reply.echo_key:
+                content = content.replace("{key}", headers.get("authorization", "").removeprefix("Bearer "))
+            message: dict[str, Any] = {"role": "assistant", "content": content}
             if reply.content.startswith("\0refusal:"):
                 message = {"role": "assistant", "content": None, "refusal": reply.content.split(":", 1)[1]}
             payload = {
@@ -166,7 +225,43 @@ def _handler_for(owner: ChatServer) -> type[BaseHTTPRequestHandler]:
                     "total_tokens": sum(reply.usage),
                 },
             }
+            if reply.drip_s:
+                self._drip(json.dumps(payload).encode("utf-8"), reply.drip_s)
+                return
             self._send(200, payload, reply.headers)
+
+        def _drip(self, data: bytes, every_s: float) -> None:
+            started = time.monotonic()
+            try:
+                self.send_response(200)
+                self.send_header("Content-Type", "application/json")
+                self.send_header("Content-Length", str(len(data)))
+                self.end_headers()
+                for i in range(len(data)):
+                    if owner.stopped or time.monotonic() - started > MAX_HANG_S:
+                        break
+                    self.wfile.write(data[i:i + 1])
+                    self.wfile.flush()
+                    owner.wait(every_s)
+            except (BrokenPipeError, ConnectionResetError):
+                pass
+
+        def _send_huge(self, size: int) -> None:
+            head = b'{"choices": [{"index": 0, "message": {"role": "assistant", "content": "'
+            chunk = b"x" * 65536
+            try:
+                self.send_response(200)
+                self.send_header("Content-Type", "application/json")
+                self.send_header("Content-Length", str(size))
+                self.end_headers()
+                self.wfile.write(head)
+                sent = len(head)
+                while sent < size and not owner.stopped:
+                    part = chunk[: size - sent]
+                    self.wfile.write(part)
+                    sent += len(part)
+            except (BrokenPipeError, ConnectionResetError):
+                pass
 
         def _send(self, status: int, payload: dict[str, Any], headers: Sequence[tuple[str, str]]) -> None:
             self._send_bytes(status, json.dumps(payload).encode("utf-8"), "application/json", headers)

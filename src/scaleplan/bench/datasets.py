@@ -23,7 +23,12 @@ from pathlib import Path
 from typing import Any
 
 from scaleplan.errors import TaskFileError
+from scaleplan.files import MB, read_text
+from scaleplan.printable import printable
 from scaleplan.task import GoalEntry, GoalState
+
+MAX_TASK_FILE_BYTES = 16 * MB  # MAT2-THOR-R is 32 KB
+MAX_TASK_ID_CHARS = 120
 
 
 @dataclass(frozen=True)
@@ -85,6 +90,10 @@ def _task(record: Any) -> BenchmarkTask:
             raise ValueError(f"missing field {key!r}")
         if not isinstance(record[key], kind):
             raise ValueError(f"field {key!r} must be a {kind.__name__}")
+    task_id = record["id"]
+    if not task_id.strip() or len(task_id) > MAX_TASK_ID_CHARS or not task_id.isprintable():
+        raise ValueError(f"field 'id' must be 1 to {MAX_TASK_ID_CHARS} printable characters, "
+                         f"got {printable(task_id, 60)!r}")
     robots = record["robot list"]
     if not robots or not all(isinstance(r, int) and not isinstance(r, bool) and r >= 1 for r in robots):
         raise ValueError("'robot list' must be a non-empty list of robot ids (whole numbers from 1)")
@@ -119,7 +128,10 @@ def read_tasks(lines: Iterable[str], source: str, *, skip_bad: bool = False) -> 
             if task.id in seen:
                 raise ValueError(f"task id {task.id!r} appears twice")
         except (json.JSONDecodeError, ValueError) as exc:
-            problems.append(f"{source}:{number}: {exc}")
+            problems.append(f"{source}:{number}: {printable(exc, 300)}")
+            continue
+        except RecursionError:
+            problems.append(f"{source}:{number}: nested too deeply to be a task")
             continue
         seen.add(task.id)
         tasks.append(BenchmarkTask(**{**task.__dict__, "source": source, "line": number}))
@@ -134,7 +146,7 @@ def read_tasks(lines: Iterable[str], source: str, *, skip_bad: bool = False) -> 
 def load_tasks(path: Path, *, skip_bad: bool = False) -> TaskSet:
     """Tasks from a JSON-lines file."""
     try:
-        text = path.read_text(encoding="utf-8")
+        text = read_text(path, limit=MAX_TASK_FILE_BYTES)
     except (OSError, UnicodeDecodeError) as exc:
         raise TaskFileError(f"{path}: cannot read the task file: {exc}") from None
     return read_tasks(text.splitlines(), str(path), skip_bad=skip_bad)

@@ -13,6 +13,8 @@ plain data (JSON round trip) so a killed run resumes from the rows alone.
 from __future__ import annotations
 
 import enum
+import hashlib
+import json
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field, fields
@@ -22,6 +24,7 @@ from scaleplan.bench.datasets import BenchmarkTask
 from scaleplan.llm.protocol import FrozenDict
 
 _UNSAFE = re.compile(r"[^A-Za-z0-9._+-]+")
+_MAX_SLUG = 120
 
 
 class JobStatus(enum.Enum):
@@ -64,9 +67,24 @@ class JobKey:
 
     @property
     def slug(self) -> str:
-        """A directory name for the job's logs (``DIR/jobs/<slug>/``)."""
+        """A directory name for the job's logs (``DIR/jobs/<slug>/``), unique per key and at most 120 characters.
+
+        Keys whose parts are already safe names keep their readable slug; any other key (``a/b``, a model spec
+        ``openai:gpt-4o``, a 300-character id) gets a shortened readable part and a hash of the exact key, so
+        ``a/b`` and ``a_b`` never share a directory.
+
+        >>> JobKey("a/b", "scale-plan", 0, 0, "offline").slug != JobKey("a_b", "scale-plan", 0, 0, "offline").slug
+        True
+        >>> len(JobKey("x" * 300, "scale-plan", 0, 0, "offline").slug) <= 120
+        True
+        """
         parts = (self.task_id, self.method, f"s{self.seed}", f"c{self.clutter}", self.llm)
-        return "__".join(_UNSAFE.sub("_", p) for p in parts)
+        safe = [_UNSAFE.sub("_", p) for p in parts]
+        readable = "__".join(safe)
+        if safe == list(parts) and len(readable) <= _MAX_SLUG:
+            return readable
+        digest = hashlib.sha256(json.dumps(parts).encode("utf-8")).hexdigest()[:12]
+        return f"{readable[: _MAX_SLUG - len(digest) - 1]}~{digest}"
 
 
 @dataclass(frozen=True)

@@ -19,6 +19,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 import signal
 import threading
 import traceback
@@ -33,14 +34,18 @@ from scaleplan import settings
 from scaleplan.bench.datasets import BenchmarkTask
 from scaleplan.bench.jobs import Cause, JobKey, JobResult, JobSpec, JobStatus
 from scaleplan.bench.methods import METHODS, JobContext
-from scaleplan.bench.store import RESULTS_FILE, TASK_FILES_META, ResultStore
+from scaleplan.bench.store import RESULTS_FILE, TASK_FILES_META, ResultStore, lock_run_directory
 from scaleplan.errors import InputError
+from scaleplan.printable import printable
 from scaleplan.robots import Team, parse_team, smart_llm_team
-from scaleplan.world.clutter import add_clutter
+from scaleplan.world.clutter import MAX_CLUTTER, add_clutter
 from scaleplan.world.library import load_scene
 from scaleplan.world.scene import Scene
 
 JOBS_DIR = "jobs"
+MAX_SEEDS = 10_000
+MAX_WORKERS = 256
+MAX_JOBS = 1_000_000
 
 
 def default_workers() -> int:
@@ -68,10 +73,12 @@ class BenchConfig:
         unknown = [m for m in self.methods if m not in METHODS]
         if unknown:
             raise InputError(f"unknown method(s) {', '.join(unknown)}; choose from {', '.join(METHODS)}")
-        if self.seeds < 1:
-            raise InputError(f"--seeds must be at least 1, got {self.seeds}")
+        if not 1 <= self.seeds <= MAX_SEEDS:
+            raise InputError(f"--seeds must be from 1 to {MAX_SEEDS}, got {self.seeds}")
         if self.workers < 1:
             raise InputError(f"--workers must be at least 1, got {self.workers}")
+        if self.workers > MAX_WORKERS:
+            raise InputError(f"--workers must be at most {MAX_WORKERS}, got {self.workers}")
         if self.job_timeout is not None and not (math.isfinite(self.job_timeout) and self.job_timeout > 0):
             raise InputError(f"--job-timeout must be positive (a finite number of seconds), got {self.job_timeout}")
         if not (math.isfinite(self.planner_timeout) and self.planner_timeout > 0):
@@ -79,6 +86,8 @@ class BenchConfig:
                 f"--planner-timeout must be positive (a finite number of seconds), got {self.planner_timeout}")
         if any(n < 0 for n in self.clutter) or not self.clutter:
             raise InputError(f"--clutter takes counts >= 0 like 0,100,1000, got {self.clutter}")
+        if any(n > MAX_CLUTTER for n in self.clutter):
+            raise InputError(f"--clutter takes counts up to {MAX_CLUTTER}, got {max(self.clutter)}")
 
 
 @dataclass(frozen=True)
@@ -90,6 +99,8 @@ class RunSummary:
     ran: int
     errors: int
     needs_model: int
+    unwritten_logs: tuple[str, ...] = ()
+    """Jobs whose log directory could not be written (their rows are stored): 'slug: why'."""
 
 
 def parse_counts(spec: str) -> tuple[int, ...]:
@@ -98,19 +109,28 @@ def parse_counts(spec: str) -> tuple[int, ...]:
     >>> parse_counts("0, 100,1000")
     (0, 100, 1000)
     """
-    try:
-        counts = tuple(dict.fromkeys(int(p) for p in spec.split(",") if p.strip()))
-    except ValueError:
-        raise InputError(f"--clutter takes whole numbers like 0,100,1000, got {spec!r}") from None
+    parts = [p.strip() for p in spec.split(",") if p.strip()]
+    if not all(_WHOLE.fullmatch(p) for p in parts):
+        raise InputError(f"--clutter takes whole numbers like 0,100,1000, got {printable(spec, 60)!r}")
+    counts = tuple(dict.fromkeys(int(p) for p in parts))
     if not counts or any(n < 0 for n in counts):
-        raise InputError(f"--clutter takes counts >= 0 like 0,100,1000, got {spec!r}")
+        raise InputError(f"--clutter takes counts >= 0 like 0,100,1000, got {printable(spec, 60)!r}")
+    if any(n > MAX_CLUTTER for n in counts):
+        raise InputError(f"--clutter takes counts up to {MAX_CLUTTER}, got {printable(spec, 60)!r}")
     return counts
 
 
-def plan_jobs(tasks: Sequence[BenchmarkTask], config: BenchConfig) -> tuple[JobSpec, ...]:
-    """Every job of the run, in a fixed order."""
+_WHOLE = re.compile(r"-?[0-9]{1,9}")  # ASCII digits, and few enough for int()
+
+
+def job_count(tasks: Sequence[BenchmarkTask], config: BenchConfig) -> int:
+    return len(tasks) * len(config.methods) * len(config.clutter) * config.seeds
+
+
+def plan_jobs(tasks: Sequence[BenchmarkTask], config: BenchConfig) -> Iterator[JobSpec]:
+    """Every job of the run, in a fixed order, made one at a time (a run may have up to MAX_JOBS)."""
     root = settings.data_dir()
-    return tuple(
+    return (
         JobSpec(
             JobKey(task.id, method, seed, clutter, config.llm),
             task,
@@ -307,27 +327,34 @@ def run_bench(
     """Run every job not yet stored in ``out_dir``; ``on_start(todo, already_done)`` then ``on_result`` per job."""
     if config.ray_address:
         require_ray()
-    specs = plan_jobs(tasks, config)
-    with ResultStore(out_dir / RESULTS_FILE) as store:
+    total = job_count(tasks, config)
+    if total > MAX_JOBS:
+        raise InputError(f"{total} jobs ({len(tasks)} tasks x {len(config.methods)} methods x {len(config.clutter)} "
+                         f"clutter levels x {config.seeds} seeds) is more than {MAX_JOBS}; run fewer")
+    with lock_run_directory(out_dir), ResultStore(out_dir / RESULTS_FILE) as store:
         sources = set(json.loads(store.meta(TASK_FILES_META) or "[]"))
         sources |= {Path(t.source).name for t in tasks if t.source}
         store.set_meta(TASK_FILES_META, json.dumps(sorted(sources)))
         if config.retry_errors:
-            store.delete_errors({s.key for s in specs})
+            store.delete_errors({s.key for s in plan_jobs(tasks, config)})
         done = store.done_keys()
-        todo = [s for s in specs if s.key not in done]
-        already = len(specs) - len(todo)
+        todo = [s for s in plan_jobs(tasks, config) if s.key not in done]
+        already = total - len(todo)
         if on_start is not None:
             on_start(len(todo), already)
         counts = {"ran": 0, "errors": 0, "needs_model": 0}
+        unwritten: list[str] = []
         offline = [s for s in todo if needs_model(s)]
         runnable = [s for s in todo if not needs_model(s)]
         if config.ray_address and runnable:
             connect_ray(config.ray_address)
         results = (run_job(s) for s in offline)
         for result in _chain(results, _ray(runnable) if config.ray_address else _local(runnable, config.workers)):
-            write_job_logs(out_dir, result)
-            store.add(result)
+            store.add(result)  # the row first: logs that cannot be written must not lose it (or block a resume)
+            try:
+                write_job_logs(out_dir, result)
+            except OSError as exc:
+                unwritten.append(f"{result.key.slug}: {exc.strerror or exc}")
             if result.status is JobStatus.NEEDS_MODEL:
                 counts["needs_model"] += 1
             elif result.status is JobStatus.ERROR:
@@ -336,7 +363,7 @@ def run_bench(
                 counts["ran"] += 1
             if on_result is not None:
                 on_result(result)
-    return RunSummary(len(specs), already, counts["ran"], counts["errors"], counts["needs_model"])
+    return RunSummary(total, already, counts["ran"], counts["errors"], counts["needs_model"], tuple(unwritten))
 
 
 def _chain(*iterators: Iterator[JobResult]) -> Iterator[JobResult]:

@@ -6,6 +6,12 @@ transaction, keyed by (task id, method, seed, clutter, llm spec) with
 the jobs that were running, never duplicates a row, and the same command run again
 skips every job already stored.
 
+An existing file is checked when it is opened (not empty, SQLite's ``quick_check``, the
+schema version), so a damaged store is an error that says so, never a silent fresh start
+or a wrong "already done" count. ``report`` opens the store read-only
+(:meth:`ResultStore.open` with ``read_only=True``); one ``bench`` at a time holds a run
+directory (:func:`lock_run_directory`).
+
 >>> import tempfile, pathlib
 >>> from scaleplan.bench.jobs import JobKey, JobResult, JobStatus
 >>> with tempfile.TemporaryDirectory() as d, ResultStore(pathlib.Path(d) / "r.sqlite") as store:
@@ -18,13 +24,18 @@ skips every job already stored.
 
 from __future__ import annotations
 
+import fcntl
 import json
 import sqlite3
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from types import TracebackType
+from urllib.parse import quote
 
 from scaleplan.bench.jobs import JobKey, JobResult
 from scaleplan.errors import InputError
+from scaleplan.printable import printable
 
 RESULTS_FILE = "results.sqlite"
 TASK_FILES_META = "task_files"  # meta key: JSON list of the task file names run into this store
@@ -51,24 +62,47 @@ CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 """
 
 
+class DamagedStoreError(InputError):
+    """A results file that exists but cannot be trusted (empty, corrupt, another schema, unreadable rows)."""
+
+
 class ResultStore:
     """The results file of one benchmark directory. Opens the file on :meth:`open` / ``with``, not in ``__init__``."""
 
-    def __init__(self, path: Path) -> None:
+    def __init__(self, path: Path, *, read_only: bool = False) -> None:
         self.path = path
+        self.read_only = read_only
         self._db: sqlite3.Connection | None = None
 
     def open(self) -> ResultStore:
+        fresh = not self.path.exists()
+        if not fresh and self.path.is_file() and self.path.stat().st_size == 0:
+            raise DamagedStoreError(f"{self.path} is empty (0 bytes), not a results store: its rows are lost; "
+                                    "move it away to start the run over, or choose another --out directory")
         try:
-            self.path.parent.mkdir(parents=True, exist_ok=True)
-            db = sqlite3.connect(self.path, timeout=30.0, isolation_level=None)
-            db.execute("PRAGMA journal_mode=WAL")
-            db.execute("PRAGMA synchronous=NORMAL")
-            db.executescript(_SCHEMA)
-            db.execute("INSERT OR IGNORE INTO meta VALUES ('schema_version', ?)", (str(SCHEMA_VERSION),))
+            if self.read_only:
+                db = _connect_read_only(self.path)
+            else:
+                self.path.parent.mkdir(parents=True, exist_ok=True)
+                db = sqlite3.connect(self.path, timeout=30.0, isolation_level=None)
+                db.execute("PRAGMA journal_mode=WAL")
+                db.execute("PRAGMA synchronous=NORMAL")
         except (OSError, sqlite3.DatabaseError) as exc:
             raise InputError(f"{self.path}: cannot use the results file: {exc}; choose another --out directory"
                              ) from None
+        try:
+            if not fresh:
+                _check(db, self.path)
+            if not self.read_only:
+                db.executescript(_SCHEMA)
+                db.execute("INSERT OR IGNORE INTO meta VALUES ('schema_version', ?)", (str(SCHEMA_VERSION),))
+        except sqlite3.DatabaseError as exc:
+            db.close()
+            raise DamagedStoreError(f"{self.path} is damaged ({exc}); its rows cannot be trusted: move it away "
+                                    "and run again, or choose another --out directory") from None
+        except DamagedStoreError:
+            db.close()
+            raise
         self._db = db
         return self
 
@@ -118,9 +152,23 @@ class ResultStore:
         return {JobKey(t, m, int(s), int(c), llm) for t, m, s, c, llm in rows}
 
     def results(self) -> tuple[JobResult, ...]:
-        """Every stored job, sorted by key."""
-        rows = self.db.execute("SELECT result FROM jobs ORDER BY task_id, method, seed, clutter, llm").fetchall()
-        return tuple(sorted((JobResult.from_json(json.loads(text)) for (text,) in rows), key=lambda r: r.key))
+        """Every stored job, sorted by key; a :class:`DamagedStoreError` naming the first row that cannot be read."""
+        try:
+            rows = self.db.execute(
+                "SELECT task_id, method, seed, clutter, llm, result FROM jobs ORDER BY task_id, method, seed, "
+                "clutter, llm").fetchall()
+        except sqlite3.DatabaseError as exc:
+            raise DamagedStoreError(f"{self.path} is damaged ({exc}); its rows cannot be read") from None
+        results = []
+        for *key, text in rows:
+            try:
+                results.append(JobResult.from_json(json.loads(text)))
+            except (ValueError, TypeError, KeyError, AttributeError, RecursionError) as exc:
+                where = printable(" / ".join(str(k) for k in key), 200)
+                raise DamagedStoreError(
+                    f"{self.path}: the row of job {where} cannot be read ({printable(exc, 200)}): the store is "
+                    "damaged or written by another scaleplan version") from None
+        return tuple(sorted(results, key=lambda r: r.key))
 
     def count(self) -> int:
         return int(self.db.execute("SELECT COUNT(*) FROM jobs").fetchone()[0])
@@ -134,8 +182,65 @@ class ResultStore:
 
 
 def open_results(directory: Path) -> ResultStore:
-    """The store of an existing run directory (for reports); an error when there is none."""
+    """The store of an existing run directory, read-only (for reports); an error when there is none."""
     path = directory / RESULTS_FILE
     if not path.is_file():
         raise InputError(f"{directory}: no {RESULTS_FILE} here; run `scaleplan bench --out {directory}` first")
-    return ResultStore(path)
+    return ResultStore(path, read_only=True)
+
+
+def _connect_read_only(path: Path) -> sqlite3.Connection:
+    uri = f"file:{quote(str(path.resolve()))}?mode=ro"
+    try:
+        db = sqlite3.connect(uri, uri=True, isolation_level=None)
+        db.execute("SELECT COUNT(*) FROM sqlite_master").fetchone()
+        return db
+    except sqlite3.OperationalError:
+        # A WAL file in a directory we may not write to: SQLite cannot make its -shm file there. Nothing can be
+        # writing to it then, so read the file as it is.
+        return sqlite3.connect(uri + "&immutable=1", uri=True, isolation_level=None)
+
+
+def _check(db: sqlite3.Connection, path: Path) -> None:
+    """Refuse an existing file that is not a sound results store of this schema version."""
+    verdict = db.execute("PRAGMA quick_check(1)").fetchone()
+    if verdict is None or verdict[0] != "ok":
+        raise DamagedStoreError(f"{path} is damaged (SQLite: {printable(verdict[0] if verdict else '?', 200)}); "
+                                "its rows cannot be trusted: move it away and run again, or choose another --out")
+    tables = {name for (name,) in db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
+    if not tables:
+        return  # created, then killed before the schema was written
+    if not {"jobs", "meta"} <= tables:
+        raise DamagedStoreError(f"{path} is an SQLite file but not a scaleplan results store (tables: "
+                                f"{printable(', '.join(sorted(tables)), 200)}); choose another --out directory")
+    row = db.execute("SELECT value FROM meta WHERE key = 'schema_version'").fetchone()
+    if row is not None and row[0] != str(SCHEMA_VERSION):
+        raise DamagedStoreError(f"{path} has results schema version {printable(row[0], 20)}; this scaleplan "
+                                f"reads version {SCHEMA_VERSION}: use the scaleplan that wrote it, or another --out")
+
+
+LOCK_FILE = "bench.lock"
+
+
+@contextmanager
+def lock_run_directory(directory: Path) -> Iterator[None]:
+    """Hold ``directory`` for one ``bench`` run: a second one on it is an error, not a race over its rows.
+
+    An advisory ``flock`` on ``DIR/bench.lock``: the kernel releases it when the process ends in any way
+    (even ``kill -9``), so a killed run never leaves the directory locked.
+    """
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+        handle = open(directory / LOCK_FILE, "a+")  # noqa: SIM115 - held for the whole run
+    except OSError as exc:
+        raise InputError(f"{directory}: cannot use the run directory: {exc.strerror or exc}; choose another --out"
+                         ) from None
+    try:
+        try:
+            fcntl.flock(handle.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise InputError(f"{directory} is in use by another scaleplan bench (it holds {LOCK_FILE}); wait for it "
+                             "to finish, or choose another --out directory") from None
+        yield
+    finally:
+        handle.close()

@@ -26,6 +26,8 @@ from scaleplan.bench.methods import METHODS, parse_methods
 from scaleplan.bench.runner import BenchConfig, default_workers, parse_counts, run_bench
 from scaleplan.errors import InputError
 from scaleplan.llm import add_model_arguments, make_model
+from scaleplan.printable import MAX_MESSAGE_CHARS as LONG
+from scaleplan.printable import markup_safe
 
 
 def _names(value: str | None) -> list[str] | None:
@@ -65,7 +67,7 @@ def run(args: argparse.Namespace) -> int:
     make_model(args.llm, base_url=args.base_url, timeout_s=args.llm_timeout, no_cache=True)
     task_set = load_tasks(args.tasks, skip_bad=args.skip_bad)
     for problem in task_set.skipped:
-        console.print(f"[yellow]skipped[/yellow] {problem}", highlight=False)
+        console.print(f"[yellow]skipped[/yellow] {markup_safe(problem, LONG)}", highlight=False)
     tasks = select(task_set.tasks, categories=_names(args.category), ids=_names(args.ids),
                    floor_plans=_names(args.floor_plan))
     if not tasks:
@@ -95,19 +97,25 @@ def run(args: argparse.Namespace) -> int:
     def started(todo: int, already: int) -> None:
         progress.update(bar, total=todo)
         if already:
-            console.print(f"resuming: {already} job(s) already in {args.out}", highlight=False)
+            console.print(f"resuming: {already} job(s) already in {markup_safe(args.out)}", highlight=False)
 
     def finished(result: JobResult) -> None:
         mark = "ok" if result.complete else result.status.value if result.status is not JobStatus.RAN else "unmet"
-        progress.update(bar, advance=1, last=f"{result.key.task_id} {result.key.method}: {mark}")
+        progress.update(bar, advance=1, last=markup_safe(f"{result.key.task_id} {result.key.method}: {mark}", 80))
 
     with progress:
         summary = run_bench(tasks, config, args.out, on_start=started, on_result=finished)
+    for problem in summary.unwritten_logs[:10]:
+        console.print(f"[yellow]logs not written[/yellow] (the row is stored): {markup_safe(problem)}",
+                      highlight=False)
+    if len(summary.unwritten_logs) > 10:
+        console.print(f"[yellow]logs not written[/yellow] for {len(summary.unwritten_logs) - 10} more job(s)")
     out = Console()
+    where = markup_safe(args.out)
     out.print(
         f"{summary.total} job(s): {summary.already_done} already done, {summary.ran} ran, "
-        f"{summary.errors} error(s), {summary.needs_model} need a model; results in {args.out}/results.sqlite",
+        f"{summary.errors} error(s), {summary.needs_model} need a model; results in {where}/results.sqlite",
         highlight=False,
     )
-    out.print(f"tables: scaleplan report {args.out}", highlight=False)
+    out.print(f"tables: scaleplan report {where}", highlight=False)
     return 0

@@ -17,11 +17,14 @@ from rich.console import Console
 from scaleplan.domains import load_domain
 from scaleplan.domains.household import goal_for, ground_terminal_action, problem_from_scene
 from scaleplan.errors import InputError
+from scaleplan.files import write_files
 from scaleplan.graph.filtering import filter_problem
 from scaleplan.pddl.write import domain_to_pddl, problem_to_pddl
+from scaleplan.printable import MAX_MESSAGE_CHARS as LONG
+from scaleplan.printable import markup_safe, printable
 from scaleplan.robots import parse_team
 from scaleplan.task import TerminalAction
-from scaleplan.world.clutter import add_clutter
+from scaleplan.world.clutter import MAX_CLUTTER, add_clutter
 from scaleplan.world.library import load_scene
 
 
@@ -46,6 +49,8 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"filter builds problems from scenes for the household domain; {domain.name} is not it")
     if args.clutter < 0:
         raise InputError(f"--clutter must be 0 or more, got {args.clutter}")
+    if args.clutter > MAX_CLUTTER:
+        raise InputError(f"--clutter must be at most {MAX_CLUTTER}, got {args.clutter}")
     scene = load_scene(args.scene)
     if args.clutter:
         scene = add_clutter(scene, args.clutter, seed=0)
@@ -58,11 +63,13 @@ def run(args: argparse.Namespace) -> int:
     goal = goal_for(hp, terminal)
     result = filter_problem(domain, hp.problem, terminal, goal)
     console = Console(highlight=False, soft_wrap=True)
-    console.print(f"[bold]terminal actions:[/bold] {'; '.join(str(t) for t in terminal)}", markup=True)
-    console.print(f"[bold]goal:[/bold] {' '.join(str(g) for g in result.problem.goal) or '-'}", markup=True)
+    m = markup_safe
+    console.print(f"[bold]terminal actions:[/bold] {m('; '.join(str(t) for t in terminal), LONG)}", markup=True)
+    console.print(f"[bold]goal:[/bold] {m(' '.join(str(g) for g in result.problem.goal), LONG) or '-'}",
+                  markup=True)
     console.print(
         f"[bold]A_fil[/bold] {len(result.kept_actions)}/{result.full_action_count} actions "
-        f"({result.action_ratio:.1%}): {', '.join(result.kept_actions)}",
+        f"({result.action_ratio:.1%}): {m(', '.join(result.kept_actions), LONG)}",
         markup=True,
     )
     shown = [f"{o} ({hp.object_ids.get(o, o)})" for o in result.relevant_objects]
@@ -72,13 +79,12 @@ def run(args: argparse.Namespace) -> int:
         markup=True,
     )
     for line in shown:
-        console.print(f"  {line}", markup=False)
+        console.print(f"  {printable(line)}", markup=False)
     if args.out is not None:
         try:
-            args.out.mkdir(parents=True, exist_ok=True)
-            (args.out / "domain.pddl").write_text(domain_to_pddl(result.domain))
-            (args.out / "problem.pddl").write_text(problem_to_pddl(result.problem))
+            write_files(args.out, {"domain.pddl": domain_to_pddl(result.domain),
+                                   "problem.pddl": problem_to_pddl(result.problem)})
         except OSError as exc:
             raise InputError(f"cannot write to {args.out}: {exc.strerror or exc}") from None
-        console.print(f"wrote {args.out / 'domain.pddl'} and {args.out / 'problem.pddl'}", markup=False)
+        console.print(printable(f"wrote {args.out / 'domain.pddl'} and {args.out / 'problem.pddl'}"), markup=False)
     return 0

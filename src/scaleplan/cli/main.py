@@ -14,6 +14,7 @@ from collections.abc import Sequence
 
 from scaleplan import __version__
 from scaleplan.errors import ScaleplanError
+from scaleplan.printable import MAX_MESSAGE_CHARS, printable
 from scaleplan.settings import set_data_dir
 
 COMMANDS: dict[str, tuple[str, str]] = {
@@ -62,7 +63,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return int(args.run(args))
     except ScaleplanError as exc:
-        print(f"scaleplan {args.command}: error: {exc}", file=sys.stderr)
+        print(f"scaleplan {args.command}: error: {printable(exc, MAX_MESSAGE_CHARS)}", file=sys.stderr)
         return exc.exit_code
     except KeyboardInterrupt:
         print("scaleplan: interrupted", file=sys.stderr)

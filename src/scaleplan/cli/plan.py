@@ -27,6 +27,7 @@ from scaleplan.pipeline.report import outcome_json, render_outcome, write_output
 from scaleplan.pipeline.request import PlanRequest
 from scaleplan.pipeline.run import plan_instruction
 from scaleplan.planners.registry import PLANNERS
+from scaleplan.printable import markup_safe
 
 EXIT_NO_PLAN = 3
 EXIT_EXECUTION = 4
@@ -98,5 +99,5 @@ def run(args: argparse.Namespace) -> int:
     else:
         render_outcome(console, outcome)
         if args.out is not None:
-            console.print(f"[dim]wrote {', '.join(sorted(artefacts))} to {args.out}[/dim]")
+            console.print(f"[dim]wrote {', '.join(sorted(artefacts))} to {markup_safe(args.out)}[/dim]")
     return exit_code(outcome)

@@ -19,6 +19,9 @@ from rich.table import Table as RichTable
 from scaleplan.bench.report import Table, build_tables, report_markdown, shows_paper
 from scaleplan.bench.store import TASK_FILES_META, open_results
 from scaleplan.errors import InputError
+from scaleplan.files import write_files
+from scaleplan.printable import MAX_MESSAGE_CHARS as LONG
+from scaleplan.printable import markup_safe
 
 REPORT_FILE = "report.md"
 
@@ -35,10 +38,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def _rich(table: Table, limit: int | None = None) -> RichTable:
     out = RichTable(title=table.title, title_justify="left", show_lines=False)
     for column in table.columns:
-        out.add_column(column, overflow="fold")
+        out.add_column(markup_safe(column), overflow="fold")
     rows = table.rows if limit is None else table.rows[:limit]
     for row in rows:
-        out.add_row(*row)
+        out.add_row(*(markup_safe(cell) for cell in row))
     if limit is not None and len(table.rows) > limit:
         out.caption = f"{len(table.rows) - limit} more row(s) in the CSV file"
     return out
@@ -64,16 +67,15 @@ def run(args: argparse.Namespace) -> int:
     for table in tables:
         console.print(_rich(table, args.max_failures if table.name == "failures" else None))
         for note in table.notes:
-            console.print(f"[dim]{note}[/dim]", highlight=False)
+            console.print(f"[dim]{markup_safe(note, LONG)}[/dim]", highlight=False)
         console.print()
     if not args.no_write:
+        files = {REPORT_FILE: report_markdown(tables, jobs), **{f"{t.name}.csv": t.to_csv() for t in tables}}
         try:
-            (args.directory / REPORT_FILE).write_text(report_markdown(tables, jobs), encoding="utf-8")
-            for table in tables:
-                (args.directory / f"{table.name}.csv").write_text(table.to_csv(), encoding="utf-8")
+            write_files(args.directory, files)
         except OSError as exc:
             raise InputError(f"cannot write the report files to {args.directory}: {exc}; pass --no-write "
                              "to print only") from None
         console.print(f"[dim]wrote {REPORT_FILE} and {', '.join(t.name + '.csv' for t in tables)} "
-                      f"to {args.directory}[/dim]", highlight=False)
+                      f"to {markup_safe(args.directory)}[/dim]", highlight=False)
     return 0

@@ -18,6 +18,8 @@ from scaleplan.domains import load_domain
 from scaleplan.errors import InputError, PlanningError
 from scaleplan.pddl.parse import read_problem
 from scaleplan.planners.registry import PLANNERS
+from scaleplan.printable import MAX_MESSAGE_CHARS as LONG
+from scaleplan.printable import markup_safe, printable
 from scaleplan.validator import validate_plan
 
 
@@ -36,13 +38,13 @@ def run(args: argparse.Namespace) -> int:
     problem = read_problem(args.problem, domain)
     result = PLANNERS[args.planner].solve(domain, problem, timeout=args.timeout)
     console = Console(highlight=False, soft_wrap=True)
-    console.print(f"[bold]{args.planner}[/bold] on {problem.name}: {result.status.value} in {result.seconds:.3f} s "
-                  f"- {result.message}", markup=True)
+    console.print(f"[bold]{args.planner}[/bold] on {markup_safe(problem.name)}: {result.status.value} in "
+                  f"{result.seconds:.3f} s - {markup_safe(result.message, LONG)}", markup=True)
     if not result.solved:
         raise PlanningError(f"{args.planner} found no plan for {problem.name}: {result.message}")
     for i, action in enumerate(result.plan):
-        console.print(f"{i:4d}  {action}", markup=False)
+        console.print(f"{i:4d}  {printable(action)}", markup=False)
     validation = validate_plan(domain, problem, result.plan)
     style = "green" if validation.valid else "red"
-    console.print(f"[{style}]validation: {validation.message}[/{style}]")
+    console.print(f"[{style}]validation: {markup_safe(validation.message, LONG)}[/{style}]")
     return 0 if validation.valid else 1

@@ -24,10 +24,14 @@ from pathlib import Path
 from typing import Any
 
 from scaleplan.errors import ModelError
+from scaleplan.files import MB, read_text
 from scaleplan.llm.protocol import JSON, ModelAnswer, ModelIdentity, ModelRequest
 from scaleplan.llm.schema import NoJSONError, extract_json, root_type
 
 Script = Sequence[JSON] | Mapping[str, Sequence[JSON]] | Callable[[ModelRequest], JSON]
+
+
+MAX_SCRIPT_BYTES = 16 * MB
 
 
 class OfflineModel:
@@ -76,11 +80,16 @@ class ScriptedModel:
         """A script from a JSON file (list, or object of lists) or a JSONL file (one answer a line)."""
         path = Path(path)
         try:
-            text = path.read_text(encoding="utf-8")
+            text = read_text(path, limit=MAX_SCRIPT_BYTES)
         except OSError as exc:
             raise ModelError(f"cannot read the model script {path}: {exc.strerror}; check scripted:FILE") from None
+        except UnicodeDecodeError:
+            raise ModelError(f"cannot read the model script {path}: not UTF-8 text; a script is JSON or JSONL"
+                             ) from None
         try:
             script: Any = json.loads(text)
+        except RecursionError:
+            raise ModelError(f"{path}: JSON nested too deeply to be a model script") from None
         except json.JSONDecodeError:
             script = []
             for number, line in enumerate(text.splitlines(), start=1):
@@ -90,6 +99,8 @@ class ScriptedModel:
                     script.append(json.loads(line))
                 except json.JSONDecodeError as exc:
                     raise ModelError(f"{path}:{number}: not JSON ({exc.msg}); a script is JSON or JSONL") from None
+                except RecursionError:
+                    raise ModelError(f"{path}:{number}: JSON nested too deeply to be a model answer") from None
         if isinstance(script, Mapping):
             bad = sorted(k for k, v in script.items() if not isinstance(v, list))
             if bad:

@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from scaleplan.errors import PDDLError
+from scaleplan.files import MB, read_bytes
 from scaleplan.pddl.model import (
     EQUALITY,
     ROOT_TYPE,
@@ -262,9 +263,13 @@ def read_problem(path: Path | str, domain: Domain) -> Problem:
     return parse_problem(_read(Path(path)), domain, str(path))
 
 
+MAX_PDDL_BYTES = 4 * MB
+"""Largest PDDL file read (a 10 000-object problem is about 1 MB; a domain a few KB)."""
+
+
 def _read(path: Path) -> str:
     try:
-        data = path.read_bytes()
+        data = read_bytes(path, limit=MAX_PDDL_BYTES)
     except OSError as exc:
         raise PDDLError(str(path), f"cannot read the file ({exc.strerror or exc}): check the path") from None
     try:

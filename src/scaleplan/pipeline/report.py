@@ -9,7 +9,10 @@ from rich.console import Console
 from rich.table import Table
 
 from scaleplan.errors import InputError
+from scaleplan.files import write_files
 from scaleplan.pipeline.outcome import PlanOutcome
+from scaleplan.printable import MAX_MESSAGE_CHARS as LONG
+from scaleplan.printable import markup_safe
 
 
 def outcome_json(outcome: PlanOutcome) -> dict[str, Any]:
@@ -60,22 +63,28 @@ def outcome_json(outcome: PlanOutcome) -> dict[str, Any]:
 
 
 def render_outcome(console: Console, outcome: PlanOutcome) -> None:
-    """The outcome as a person reads it: goals, filtering, subtasks, timeline, repairs, execution."""
+    """The outcome as a person reads it: goals, filtering, subtasks, timeline, repairs, execution.
+
+    Everything that came from the user, a file or a model is escaped (:mod:`scaleplan.printable`).
+    """
+    m = markup_safe
     proposal = outcome.proposal
-    console.print(f"[bold]{outcome.instruction}[/bold]  [dim]scene {outcome.scene}, mode {outcome.mode.value}[/dim]")
+    console.print(f"[bold]{m(outcome.instruction)}[/bold]  [dim]scene {m(outcome.scene)}, "
+                  f"mode {outcome.mode.value}[/dim]")
     if proposal is not None:
-        console.print("goals: " + ("; ".join(str(g) for g in proposal.goals) or "none"))
-        console.print("terminal actions: " + (", ".join(str(a) for a in proposal.terminal_actions) or "none"))
+        console.print("goals: " + (m("; ".join(str(g) for g in proposal.goals), LONG) or "none"))
+        console.print("terminal actions: " + (m(", ".join(str(a) for a in proposal.terminal_actions), LONG)
+                                              or "none"))
         if proposal.ungrounded:
-            console.print(f"[yellow]not understood: {', '.join(proposal.ungrounded)}[/yellow]")
+            console.print(f"[yellow]not understood: {m(', '.join(proposal.ungrounded))}[/yellow]")
     for note in outcome.notes:
-        console.print(f"[dim]note: {note}[/dim]")
+        console.print(f"[dim]note: {m(note)}[/dim]")
     if outcome.filtered is not None:
         f = outcome.filtered
         console.print(f"filtered: {len(f.kept_actions)}/{f.full_action_count} actions, "
                       f"{len(f.relevant_objects)}/{f.full_object_count} objects")
-        console.print("  actions: " + ", ".join(f.kept_actions), style="dim")
-        console.print("  objects: " + ", ".join(f.relevant_objects), style="dim")
+        console.print("  actions: " + m(", ".join(f.kept_actions), LONG), style="dim")
+        console.print("  objects: " + m(", ".join(f.relevant_objects), LONG), style="dim")
     if outcome.subtasks:
         table = Table(title="subtasks")
         for column in ("id", "subtask", "after", "robots"):
@@ -83,40 +92,40 @@ def render_outcome(console: Console, outcome: PlanOutcome) -> None:
         assignment = outcome.allocation.assignment if outcome.allocation else {}
         for s in outcome.subtasks:
             who = ", ".join(assignment[s.id].robots) if s.id in assignment else "-"
-            table.add_row(s.id, s.description, ", ".join(s.depends_on) or "-", who)
+            table.add_row(m(s.id), m(s.description), m(", ".join(s.depends_on) or "-"), m(who))
         console.print(table)
     if outcome.schedule is not None and outcome.schedule.steps:
         robots = outcome.schedule.robots
         timeline = Table(title=f"schedule (makespan {outcome.schedule.makespan})")
         timeline.add_column("t", justify="right")
         for robot in robots:
-            timeline.add_column(robot)
+            timeline.add_column(m(robot))
         for t in range(outcome.schedule.makespan):
-            cells = {s.robot: f"{s.skill}({', '.join(a.split('|')[0] for a in s.args)})"
+            cells = {s.robot: m(f"{s.skill}({', '.join(a.split('|')[0] for a in s.args)})")
                      for s in outcome.schedule.at(t)}
             timeline.add_row(str(t), *(cells.get(r, "") for r in robots))
         console.print(timeline)
     for fix in outcome.repairs:
-        console.print(f"[cyan]repaired {fix.subtask}[/cyan]: {fix.failure}")
+        console.print(f"[cyan]repaired {m(fix.subtask)}[/cyan]: {m(fix.failure)}")
         if fix.inserted:
-            console.print("  inserted: " + ", ".join(str(a) for a in fix.inserted), style="dim")
+            console.print("  inserted: " + m(", ".join(str(a) for a in fix.inserted), LONG), style="dim")
         if fix.removed:
-            console.print("  removed: " + ", ".join(str(a) for a in fix.removed), style="dim")
+            console.print("  removed: " + m(", ".join(str(a) for a in fix.removed), LONG), style="dim")
     if outcome.validation is not None:
         style = "green" if outcome.validation.valid else "red"
-        console.print(f"[{style}]validation: {outcome.validation.message}[/{style}]")
+        console.print(f"[{style}]validation: {m(outcome.validation.message)}[/{style}]")
     if outcome.execution is not None:
         e = outcome.execution
         console.print(f"executed: {e.succeeded}/{e.attempted} skills succeeded (ER {e.executability:.2f})")
         for record in e.failures:
-            console.print(f"  [red]{record.step}: {record.error}[/red]")
+            console.print(f"  [red]{m(record.step)}: {m(record.error)}[/red]")
     if outcome.score is not None:
         score = outcome.score
         verdict = "[green]all goals met[/green]" if score.complete else "[red]goals unmet[/red]"
-        unmet = f"; unmet: {'; '.join(str(g) for g in score.unmet)}" if score.unmet else ""
+        unmet = f"; unmet: {m('; '.join(str(g) for g in score.unmet), LONG)}" if score.unmet else ""
         console.print(f"{verdict}: GCR {score.gcr:.2f}{unmet}")
     if outcome.failure is not None:
-        console.print(f"[red]failed at {outcome.failure.stage.value}: {outcome.failure.message}[/red]")
+        console.print(f"[red]failed at {outcome.failure.stage.value}: {m(outcome.failure.message, LONG)}[/red]")
     times = ", ".join(f"{k} {v * 1000:.0f} ms" for k, v in outcome.seconds.items())
     console.print(f"[dim]time: {times}; model {outcome.model_seconds:.2f} s[/dim]")
 
@@ -124,8 +133,6 @@ def render_outcome(console: Console, outcome: PlanOutcome) -> None:
 def write_outputs(directory: Path, outcome: PlanOutcome, artefacts: dict[str, str]) -> None:
     """Write the artefacts (plan.json, plan.py, domain.pddl, problem.pddl, calls.jsonl) into ``directory``."""
     try:
-        directory.mkdir(parents=True, exist_ok=True)
-        for name, text in sorted(artefacts.items()):
-            (directory / name).write_text(text)
+        write_files(directory, artefacts)  # all or nothing: a failure never leaves half a set
     except OSError as exc:
         raise InputError(f"cannot write the outputs to {directory}: {exc}") from None

@@ -64,6 +64,10 @@ def _clutter_types(scene: Scene) -> list[knowledge.ObjectType]:
     return absent or fitting
 
 
+MAX_CLUTTER = 100_000
+"""Most objects ``--clutter`` adds to one scene (10 000 already take seconds per job)."""
+
+
 def add_clutter(scene: Scene, n: int, seed: int) -> Scene:
     """The scene with ``n`` random irrelevant objects added after its own (see the module rules)."""
     if n < 0:

@@ -18,6 +18,7 @@ from typing import Any
 
 from scaleplan import settings
 from scaleplan.errors import DataDirError, SceneError
+from scaleplan.files import MB, read_text
 from scaleplan.world.scene import Scene
 from scaleplan.world.scene_format import is_scene_document, scene_from_dict
 from scaleplan.world.thor_metadata import scene_from_metadata
@@ -25,8 +26,10 @@ from scaleplan.world.thor_metadata import scene_from_metadata
 BUILTIN_SCENES: tuple[str, ...] = ("kitchen", "living_room", "bedroom", "bathroom")
 
 SCENES_FILE = "ai2thor/scenes.json"
+MAX_SCENE_BYTES = 64 * MB  # a scene file (a 10 000-object scene is a few MB)
+MAX_SCENES_FILE_BYTES = 256 * MB  # the reference data's iTHOR scenes (about 2 MB)
 
-_FLOOR_PLAN = re.compile(r"floorplan(\d+)(?:_physics)?", re.IGNORECASE)
+_FLOOR_PLAN = re.compile(r"floorplan(\d{1,6})(?:_physics)?", re.IGNORECASE)
 
 # iTHOR numbering: 1-30 kitchens, 201-230 living rooms, 301-330 bedrooms, 401-430 bathrooms.
 _CATEGORY_BY_HUNDREDS = {0: "kitchen", 2: "living_room", 3: "bedroom", 4: "bathroom"}
@@ -54,8 +57,8 @@ def _builtin(name: str) -> Scene:
 @cache
 def _floor_plans(path: Path) -> dict[str, Any]:
     try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
+        data = json.loads(read_text(path, limit=MAX_SCENES_FILE_BYTES))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as error:
         raise SceneError(f"{path}: cannot read the iTHOR scenes file ({error}); check the data directory") from None
     if not isinstance(data, dict):
         raise SceneError(f"{path}: expected a mapping of floor plan names to scenes")
@@ -107,7 +110,7 @@ def load_scene_file(path: Path) -> Scene:
     """A scene from a JSON file: the scaleplan scene format, an AI2-THOR ``metadata["objects"]`` list,
     or an ``event.metadata``-like mapping with ``objects``."""
     try:
-        data = json.loads(path.read_text(encoding="utf-8"))
+        data = json.loads(read_text(path, limit=MAX_SCENE_BYTES))
     except OSError as error:
         raise SceneError(f"{path}: cannot read the scene file ({error.strerror or error})") from None
     except (UnicodeDecodeError, json.JSONDecodeError) as error:
