@@ -95,7 +95,7 @@ def _task(record: Any) -> BenchmarkTask:
         raise ValueError(f"field 'id' must be 1 to {MAX_TASK_ID_CHARS} printable characters, "
                          f"got {printable(task_id, 60)!r}")
     robots = record["robot list"]
-    if not robots or not all(isinstance(r, int) and not isinstance(r, bool) and r >= 1 for r in robots):
+    if not robots or not all(isinstance(r, int) and not isinstance(r, bool) and 1 <= r <= 10_000 for r in robots):
         raise ValueError("'robot list' must be a non-empty list of robot ids (whole numbers from 1)")
     if not record["object_states"]:
         raise ValueError("'object_states' is empty: a task needs at least one goal entry")

@@ -22,6 +22,7 @@ from pathlib import Path
 from rich.console import Console
 
 from scaleplan.errors import InputError
+from scaleplan.llm.openai_backend import DEFAULT_TIMEOUT_S
 from scaleplan.pipeline.outcome import Mode, PlanOutcome, Stage
 from scaleplan.pipeline.report import outcome_json, render_outcome, write_outputs
 from scaleplan.pipeline.request import PlanRequest
@@ -53,8 +54,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", type=Path, default=None,
                         help="write plan.json, plan.py, domain.pddl, problem.pddl, calls.jsonl here")
     parser.add_argument("--no-cache", action="store_true", help="do not read or write the model response cache")
-    parser.add_argument("--llm-timeout", type=float, default=60.0, metavar="S",
-                        help="seconds per model request before it counts as failed (default: 60)")
+    parser.add_argument("--llm-timeout", type=float, default=DEFAULT_TIMEOUT_S, metavar="S",
+                        help=f"seconds one model call may take in all, retries included, however the server "
+                             f"behaves (default {DEFAULT_TIMEOUT_S:g}; connecting gives up after 5 s)")
     parser.add_argument("--json", action="store_true", help="print the outcome as JSON instead of tables")
 
 

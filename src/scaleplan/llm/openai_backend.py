@@ -6,6 +6,10 @@ too, plain text from which the first JSON value is extracted. The working mode i
 remembered for the life of the backend object. Retries (429, 5xx, connection errors,
 timeouts) are ours, with exponential backoff; the SDK's own retries are off.
 
+``timeout_s`` is the whole time one :meth:`OpenAIChatModel.complete` may take, retries and
+fallbacks included, however the server behaves (silent, dripping, redirecting); bodies are capped
+at ``max_response_bytes``; see :mod:`scaleplan.llm.bounded_http`.
+
 The API key is kept out of ``repr``, error messages, the cache and the call log.
 
 >>> backend = OpenAIChatModel("llama3", base_url="http://127.0.0.1:8000/v1", api_key="sk-secret")
@@ -18,23 +22,32 @@ False
 from __future__ import annotations
 
 import json
+import math
 import time
 from collections.abc import Callable, Mapping
 from enum import Enum
 from typing import Any
 from urllib.parse import urlsplit, urlunsplit
 
+import httpx2
 import openai
 
-from scaleplan.errors import MissingAPIKeyError, ModelError, ModelUnreachableError
+from scaleplan.errors import InputError, MissingAPIKeyError, ModelError, ModelUnreachableError
+from scaleplan.llm.bounded_http import BoundedTransport, DeadlineExceeded, RefusedResponse
 from scaleplan.llm.protocol import Message, ModelAnswer, ModelIdentity, ModelRequest, thaw
 from scaleplan.llm.schema import NoJSONError, extract_json, root_type
+from scaleplan.printable import printable
 
 OPENAI_BASE_URL = "https://api.openai.com/v1"
 BASE_URL_VAR = "SCALEPLAN_BASE_URL"
 KEY_VARS = ("SCALEPLAN_API_KEY", "OPENAI_API_KEY")
 PLACEHOLDER_KEY = "not-needed"  # local servers accept any key; the SDK insists on one
 MAX_RETRY_AFTER_S = 20.0  # a Retry-After longer than this is not waited for: we give up instead
+DEFAULT_TIMEOUT_S = 60.0
+"""Default seconds for one model call, retries included (``--llm-timeout``)."""
+CONNECT_TIMEOUT_S = 5.0
+MAX_RESPONSE_BYTES = 4 * 1024 * 1024
+"""Largest answer body read (an answer of max_tokens=4096 is about 20 KB)."""
 
 
 class OutputMode(Enum):
@@ -61,14 +74,44 @@ def endpoint_of(base_url: str) -> str:
     return urlunsplit((parts.scheme, netloc, parts.path.rstrip("/"), "", ""))
 
 
+def check_base_url(base_url: str) -> str:
+    """``base_url`` if it is an http(s) URL with a host and a valid port; an :class:`InputError` naming the fault.
+
+    >>> check_base_url("http://localhost:11434/v1")
+    'http://localhost:11434/v1'
+    >>> try:
+    ...     check_base_url("http://127.0.0.1:99999/v1")
+    ... except InputError as error:
+    ...     str(error).split(";")[0]
+    "--base-url 'http://127.0.0.1:99999/v1' is not a usable URL (Port out of range 0-65535)"
+    """
+    shown = repr(printable(base_url, 120))
+    fix = "write it like http://localhost:8000/v1"
+    if not base_url.isprintable() or any(c.isspace() for c in base_url):
+        raise InputError(f"--base-url {shown} has spaces or control characters; {fix}")
+    try:
+        parts = urlsplit(base_url)
+        parts.port  # noqa: B018 - raises ValueError for a port out of range or not a number
+    except ValueError as exc:
+        raise InputError(f"--base-url {shown} is not a usable URL ({exc}); {fix}") from None
+    if parts.scheme not in ("http", "https") or not parts.hostname:
+        raise InputError(f"--base-url {shown} is not an http:// or https:// URL with a host; {fix}")
+    return base_url
+
+
 def resolve_api_key(base_url: str, env: Mapping[str, str]) -> str:
     """The key from ``SCALEPLAN_API_KEY`` or ``OPENAI_API_KEY``; a placeholder for other servers.
 
-    The official OpenAI endpoint without a key is a :class:`MissingAPIKeyError`.
+    The official OpenAI endpoint without a key is a :class:`MissingAPIKeyError`; a key an HTTP header
+    cannot carry (non-ASCII, a space or a line break) is an :class:`InputError` that never shows the key.
     """
     for name in KEY_VARS:
-        if env.get(name):
-            return env[name]
+        key = env.get(name)
+        if key:
+            if not (key.isascii() and key.isprintable()) or any(c.isspace() for c in key):
+                raise InputError(f"the API key in {name} has a non-ASCII character, a space or a line break, which "
+                                 f"an HTTP header cannot carry; set {name} to the key alone")
+            return key
     if urlsplit(base_url).hostname == urlsplit(OPENAI_BASE_URL).hostname:
         raise MissingAPIKeyError(
             f"no API key for {endpoint_of(base_url)}: set {' or '.join(KEY_VARS)}, "
@@ -92,10 +135,11 @@ class OpenAIChatModel:
         *,
         base_url: str = OPENAI_BASE_URL,
         api_key: str,
-        timeout_s: float = 60.0,
+        timeout_s: float = DEFAULT_TIMEOUT_S,
         max_retries: int = 3,
         backoff_s: float = 1.0,
         sleep: Callable[[float], None] = time.sleep,
+        max_response_bytes: int = MAX_RESPONSE_BYTES,
     ) -> None:
         if not model:
             raise ValueError("the openai backend needs a model name: --llm openai:MODEL")
@@ -110,7 +154,9 @@ class OpenAIChatModel:
         self._max_tokens_param = "max_tokens"
         self._api_key = api_key
         self._sleep = sleep
+        self.max_response_bytes = max_response_bytes
         self._client: openai.OpenAI | None = None
+        self._transport: BoundedTransport | None = None
 
     def __repr__(self) -> str:
         return f"OpenAIChatModel(model={self.model!r}, endpoint={self.identity.endpoint!r}, mode={self.mode.value})"
@@ -124,12 +170,14 @@ class OpenAIChatModel:
     def __getstate__(self) -> dict[str, Any]:
         state = dict(self.__dict__)
         state["_client"] = None  # each process opens its own connections
+        state["_transport"] = None
         return state
 
     def close(self) -> None:
         if self._client is not None:
             self._client.close()
             self._client = None
+            self._transport = None
 
     @property
     def identity(self) -> ModelIdentity:
@@ -137,9 +185,19 @@ class OpenAIChatModel:
 
     def complete(self, request: ModelRequest) -> ModelAnswer:
         started = time.monotonic()
-        response = self._create_with_fallbacks(request)
+        client, transport = self._connect()
+        try:
+            with transport.deadline(started + self.timeout_s):
+                response = self._create_with_fallbacks(client, request, started + self.timeout_s)
+        except DeadlineExceeded as exc:
+            raise ModelUnreachableError(
+                f"model server {self.identity.endpoint} (model {self.model!r}) did not finish answering within "
+                f"{self.timeout_s:g} s ({exc}); raise --llm-timeout or check the server's load") from None
+        except RefusedResponse as exc:  # from the transport: too large, another origin, compressed
+            raise type(exc)(f"model server {self.identity.endpoint}: {self._redact(str(exc))}") from None
         latency = time.monotonic() - started
         text, finish, refusal = self._read(response)
+        text = self._redact(text)
         value: Any = None
         parse_error = ""
         try:
@@ -177,10 +235,10 @@ class OpenAIChatModel:
             )
         return text, finish, refusal
 
-    def _create_with_fallbacks(self, request: ModelRequest) -> Any:
+    def _create_with_fallbacks(self, client: openai.OpenAI, request: ModelRequest, deadline: float) -> Any:
         while True:
             try:
-                return self._create_with_retries(request)
+                return self._create_with_retries(client, request, deadline)
             except openai.APIStatusError as exc:
                 if exc.status_code not in (400, 422):
                     raise self._status_error(exc) from None
@@ -192,11 +250,19 @@ class OpenAIChatModel:
                     self._max_tokens_param = "max_completion_tokens"
                     continue
                 raise self._status_error(exc) from None
+            except openai.APIResponseValidationError as exc:
+                raise ModelError(f"model server {self.identity.endpoint} did not answer like an OpenAI "
+                                 f"chat-completions endpoint ({self._redact(str(exc))[:200]}); check --base-url"
+                                 ) from None
             except openai.OpenAIError as exc:  # anything else the SDK can raise: still our error, still no key
-                raise ModelError(f"model server {self.identity.endpoint} failed: {self._redact(str(exc))}") from None
+                raise ModelError(f"model server {self.identity.endpoint} failed: {self._redact(str(exc))[:300]}"
+                                 ) from None
+            except (ValueError, RecursionError) as exc:  # a body the SDK cannot decode (not JSON, cut short)
+                raise ModelError(
+                    f"model server {self.identity.endpoint} sent a body that is not a chat completion "
+                    f"({_short(exc)}); check --base-url (it is the part before /chat/completions)") from None
 
-    def _create_with_retries(self, request: ModelRequest) -> Any:
-        client = self._connect()
+    def _create_with_retries(self, client: openai.OpenAI, request: ModelRequest, deadline: float) -> Any:
         kwargs = self._arguments(request)
         attempt = 0
         while True:
@@ -204,6 +270,8 @@ class OpenAIChatModel:
                 return client.chat.completions.create(**kwargs)
             except (openai.RateLimitError, openai.InternalServerError, openai.APIConnectionError) as exc:
                 delay = self._delay(exc, attempt)
+                if delay is not None and time.monotonic() + delay >= deadline:
+                    delay = None  # waiting would use up the call's time
                 if attempt >= self.max_retries or delay is None:
                     raise self._unreachable(exc, attempt + 1) from None
                 self._sleep(delay)
@@ -237,12 +305,15 @@ class OpenAIChatModel:
             kwargs["response_format"] = {"type": "json_object"}
         return kwargs
 
-    def _connect(self) -> openai.OpenAI:
-        if self._client is None:
+    def _connect(self) -> tuple[openai.OpenAI, BoundedTransport]:
+        if self._client is None or self._transport is None:
+            self._transport = BoundedTransport(self.base_url, max_bytes=self.max_response_bytes)
+            timeout = httpx2.Timeout(self.timeout_s, connect=min(CONNECT_TIMEOUT_S, self.timeout_s))
+            http = httpx2.Client(transport=self._transport, timeout=timeout, follow_redirects=True)
             self._client = openai.OpenAI(
-                api_key=self._api_key, base_url=self.base_url, timeout=self.timeout_s, max_retries=0
+                api_key=self._api_key, base_url=self.base_url, timeout=timeout, max_retries=0, http_client=http
             )
-        return self._client
+        return self._client, self._transport
 
     def _delay(self, exc: Exception, attempt: int) -> float | None:
         """Seconds to wait before the next try; None when the server asks for longer than we wait."""
@@ -254,6 +325,8 @@ class OpenAIChatModel:
                 asked = float(header)
             except ValueError:
                 return delay  # an HTTP date: not worth parsing, back off as usual
+            if math.isnan(asked):
+                return delay
             if asked > MAX_RETRY_AFTER_S:
                 return None
             delay = max(asked, 0.0)
@@ -265,7 +338,7 @@ class OpenAIChatModel:
             why = f"did not answer within {self.timeout_s:g} s"
             fix = "raise --llm-timeout or check the server's load"
         elif isinstance(exc, openai.APIConnectionError):
-            why = "cannot be reached (connection refused or name not resolved)"
+            why = f"cannot be reached ({_connection_cause(exc)})"
             fix = f"start the server or fix --base-url/{BASE_URL_VAR}"
         else:
             status = getattr(exc, "status_code", "?")
@@ -300,6 +373,23 @@ def _error_text(exc: openai.APIError) -> str:
             return str(inner["message"])
         return json.dumps(body, default=str)
     return exc.message
+
+
+def _short(exc: BaseException) -> str:
+    if isinstance(exc, RecursionError):
+        return "JSON nested too deeply"
+    return " ".join(str(exc).split())[:120] or type(exc).__name__
+
+
+def _connection_cause(exc: openai.APIConnectionError) -> str:
+    """What the transport said: refused, name not resolved, connection closed mid-answer..."""
+    cause = exc.__cause__
+    text = " ".join(str(cause).split()) if cause is not None else ""
+    if isinstance(cause, httpx2.RemoteProtocolError):
+        return f"the server closed the connection mid-answer: {text[:120]}"
+    if isinstance(cause, httpx2.ConnectError):
+        return f"connection failed: {text[:120] or 'refused'}"
+    return text[:160] or "connection refused or name not resolved"
 
 
 def _count(value: Any) -> int:

@@ -28,12 +28,19 @@ from pathlib import Path
 
 from scaleplan.errors import InputError
 from scaleplan.llm.cache import CACHE_VAR, CachedModel, ResponseCache
-from scaleplan.llm.openai_backend import BASE_URL_VAR, KEY_VARS, OPENAI_BASE_URL, OpenAIChatModel, resolve_api_key
+from scaleplan.llm.openai_backend import (
+    BASE_URL_VAR,
+    DEFAULT_TIMEOUT_S,
+    KEY_VARS,
+    OPENAI_BASE_URL,
+    OpenAIChatModel,
+    check_base_url,
+    resolve_api_key,
+)
 from scaleplan.llm.protocol import ChatModel
 from scaleplan.llm.scripted import OfflineModel, ScriptedModel
 
 DEFAULT_SPEC = "offline"
-DEFAULT_TIMEOUT_S = 60.0
 DEFAULT_RETRIES = 3
 
 
@@ -67,7 +74,7 @@ def _openai(argument: str, options: BackendOptions) -> ChatModel:
     if not argument:
         raise InputError("the openai backend needs a model name: --llm openai:MODEL (e.g. openai:gpt-4o-mini)")
     env = os.environ if options.env is None else options.env
-    base_url = options.base_url or env.get(BASE_URL_VAR) or OPENAI_BASE_URL
+    base_url = check_base_url(options.base_url or env.get(BASE_URL_VAR) or OPENAI_BASE_URL)
     return OpenAIChatModel(
         argument,
         base_url=base_url,
@@ -136,7 +143,8 @@ def add_model_arguments(parser: argparse.ArgumentParser) -> None:
         type=float,
         default=DEFAULT_TIMEOUT_S,
         metavar="SECONDS",
-        help=f"per-request timeout (default {DEFAULT_TIMEOUT_S:g}); keys come from {' or '.join(KEY_VARS)}",
+        help=f"seconds one model call may take in all, retries included, however the server behaves (default "
+             f"{DEFAULT_TIMEOUT_S:g}; connecting gives up after 5 s); keys come from {' or '.join(KEY_VARS)}",
     )
     group.add_argument(
         "--no-cache",

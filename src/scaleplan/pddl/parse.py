@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import functools
 import re
+from itertools import pairwise
 from pathlib import Path
 from typing import Any
 
@@ -97,10 +98,23 @@ def _lark_message(exc: Exception) -> str:
     return text.splitlines()[0] if len(text) < 300 else text[:300] + "..."
 
 
+def _check_parameters(tree: SExpr, source: str) -> None:
+    """Refuse an action whose parameter list names a variable twice, ``(?x ?x)``: read as one, it is wrong."""
+    for form in tree[2:] if isinstance(tree, list) else ():
+        if not (isinstance(form, list) and form and form[0] == ":action" and len(form) > 1):
+            continue
+        for key, value in pairwise(form):
+            if key == ":parameters" and isinstance(value, list):
+                names = [v for v in value if isinstance(v, str) and v.startswith("?")]
+                repeated = sorted({n for n in names if names.count(n) > 1})
+                if repeated:
+                    raise PDDLError(source, f"action {form[1]}: parameter {', '.join(repeated)} is listed twice")
+
+
 def parse_domain(text: str, source: str = "<string>") -> Domain:
     """The domain in ``text``; PDDLError(source, what) on any malformed or unsupported input."""
     text = _check_text(text, source)
-    read_sexpr(text, source)  # clear messages for unbalanced parentheses, before Lark's
+    _check_parameters(read_sexpr(text, source), source)  # clear messages before Lark's, which are not
     from pddl.parser.domain import DomainTransformer
 
     try:

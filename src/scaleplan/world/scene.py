@@ -12,6 +12,7 @@ the PDDL problem builder and ThorSim both start from it.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 from scaleplan.errors import UnknownObjectError
@@ -69,6 +70,8 @@ class SceneObject:
             raise ValueError("a scene object needs an object_id and an object_type")
         if self.parent == self.object_id:
             raise ValueError(f"{self.object_id} cannot be its own receptacle")
+        if not (math.isfinite(self.mass) and self.mass >= 0):
+            raise ValueError(f"{self.object_id}: mass must be 0 or more kg, got {self.mass}")
 
 
 @dataclass(frozen=True)
