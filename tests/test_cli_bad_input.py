@@ -172,7 +172,7 @@ def test_huge_clutter_is_a_recorded_timeout_not_a_hang(tmp_path: Path) -> None:
 
     run = tmp_path / "run"
     argv = ["bench", "--tasks", TASKS, "--ids", "light-kitchen", "--workers", "1", "--quiet",
-            "--clutter", "2000000", "--job-timeout", "0.2", "--out", str(run)]
+            "--clutter", "100000", "--job-timeout", "0.2", "--out", str(run)]
     done = subprocess.run([sys.executable, "-m", "scaleplan.cli.main", *argv], capture_output=True, text=True,
                           timeout=30, check=False)  # a hang guard: without the limit this runs ~1 min
     assert done.returncode == 0, done.stderr

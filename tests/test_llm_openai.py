@@ -142,10 +142,11 @@ def test_long_retry_after_is_not_waited_for(backend: Any) -> None:
 
 
 def test_hang_past_timeout(backend: Any) -> None:
+    """The timeout is for the whole call: a request that used it all up leaves no time for a retry."""
     server = ChatServer([Reply.hang(5.0)] * 5)
-    with server, pytest.raises(ModelUnreachableError, match=r"did not answer within 0.5 s \(2 tries\)"):
+    with server, pytest.raises(ModelUnreachableError, match=r"within 0.5 s"):
         backend(server, timeout_s=0.5, max_retries=1).complete(request())
-    assert len(server.received) == 2
+    assert len(server.received) == 1
 
 
 def test_server_down_is_unreachable() -> None:

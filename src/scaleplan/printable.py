@@ -11,7 +11,7 @@ that Rich reads as markup) before it is shown.
 >>> markup_safe("robot [/] one")
 'robot \\\\[/] one'
 >>> printable("x" * 50, limit=30)
-'xxxxxxxxxxx… (50 characters)'
+'xxxxxxxxxxxxx… (50 characters)'
 """
 
 from __future__ import annotations

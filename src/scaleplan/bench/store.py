@@ -233,7 +233,8 @@ def lock_run_directory(directory: Path) -> Iterator[None]:
         directory.mkdir(parents=True, exist_ok=True)
         handle = open(directory / LOCK_FILE, "a+")  # noqa: SIM115 - held for the whole run
     except OSError as exc:
-        raise InputError(f"{directory}: cannot use the run directory: {exc.strerror or exc}; choose another --out"
+        raise InputError(f"{directory}: cannot use the run directory: {exc.strerror or exc}; choose another --out "
+                         "directory"
                          ) from None
     try:
         try:

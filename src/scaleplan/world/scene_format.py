@@ -115,6 +115,12 @@ class _Reader:
             raise self.fail(f"{where} must be a number, got {value!r}")
         return float(value)
 
+    def mass(self, value: Any, where: str) -> float:
+        mass = self.number(value, where)
+        if mass < 0:
+            raise self.fail(f"{where} must be 0 or more kg, got {mass}")
+        return mass
+
     def names(self, value: Any, where: str) -> tuple[str, ...]:
         if not isinstance(value, list) or not all(isinstance(v, str) and v for v in value):
             raise self.fail(f"{where} must be a list of names, got {value!r}")
@@ -161,7 +167,7 @@ class _Reader:
             object_type=object_type,
             position=self.triple(entry["at"], f"{where}.at"),
             parent=self.text(entry["in"], f"{where}.in") if entry.get("in") is not None else None,
-            mass=self.number(entry.get("mass", 0.0), f"{where}.mass"),
+            mass=self.mass(entry.get("mass", 0.0), f"{where}.mass"),
             flags=flags,
             openable="openable" in flags,
             controlled_objects=self.names(entry.get("controls", []), f"{where}.controls"),

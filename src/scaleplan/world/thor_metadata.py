@@ -100,6 +100,13 @@ def _number(raw: Any, field: str, name: str, index: int) -> float:
     return float(raw)
 
 
+def _mass(raw: Any, name: str, index: int) -> float:
+    mass = _number(raw, "mass", name, index)
+    if mass < 0:
+        raise _fail(name, index, f"mass {mass} is negative")
+    return mass
+
+
 def _object(entry: Any, name: str, index: int) -> tuple[SceneObject, tuple[str, ...], tuple[str, ...] | None]:
     """One entry -> (object without parent, listed parents, listed receptacleObjectIds or None)."""
     if not isinstance(entry, Mapping):
@@ -134,7 +141,7 @@ def _object(entry: Any, name: str, index: int) -> tuple[SceneObject, tuple[str, 
         object_id=object_id,
         object_type=object_type,
         position=_position(entry.get("position"), name, index),
-        mass=_number(entry.get("mass"), "mass", name, index),
+        mass=_mass(entry.get("mass"), name, index),
         flags=flags,
         openable="openable" in flags,
         temperature=temperature,
