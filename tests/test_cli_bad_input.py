@@ -59,7 +59,7 @@ CASES: list[tuple[str, int, str]] = [
     ("filter --scene kitchen --goal-actions Fly(Apple)", 2, "unknown skill 'Fly'"),
     ("filter --scene kitchen --goal-actions PutObject(Unicorn,Fridge)", 2, "no object or type 'Unicorn'"),
     ("filter --scene kitchen --goal-actions SwitchOff(LightSwitch) --clutter -5", 2, "--clutter must be 0 or more"),
-    ("filter --scene kitchen --goal-actions SwitchOff(LightSwitch) --clutter abc", 2, "invalid int value"),
+    ("filter --scene kitchen --goal-actions SwitchOff(LightSwitch) --clutter abc", 2, "expected a whole number"),
     (f"filter --scene kitchen --goal-actions SwitchOff(LightSwitch) --robots {BINARY}", 2,
      "cannot read robots file"),
     ("filter --scene kitchen --goal-actions SwitchOff(LightSwitch) --robots {tmp}/bad.yaml", 2,
@@ -132,7 +132,7 @@ def test_bad_input_gives_a_clear_error(
     assert got == code, err
     assert fragment in err
     assert "Traceback" not in err
-    if code != 2 or ("invalid choice" not in fragment and "invalid int" not in fragment):
+    if code != 2 or ("invalid choice" not in fragment and "expected a whole number" not in fragment):
         assert len(err.strip().splitlines()) == 1, err  # our errors are one line (argparse prints its usage too)
     assert not (tmp_path / "r").exists(), "a bad bench command must stop before it creates the run directory"
 

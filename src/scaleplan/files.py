@@ -34,6 +34,14 @@ def _size(limit: int) -> str:
     return f"{limit // MB} MB" if limit >= MB else f"{limit // KB} KB"
 
 
+def exists(path: Path) -> bool:
+    """``path.exists()``, False for a name the system cannot even look up (too long, a NUL byte)."""
+    try:
+        return path.exists()
+    except (OSError, ValueError):
+        return False
+
+
 def read_bytes(path: Path, *, limit: int) -> bytes:
     """The bytes of a regular file of at most ``limit`` bytes; ``OSError`` otherwise."""
     # O_NONBLOCK: opening a FIFO with no writer must not wait for one (it is refused just below).

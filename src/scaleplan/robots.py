@@ -23,7 +23,7 @@ from pathlib import Path
 import yaml
 
 from scaleplan.errors import RobotError
-from scaleplan.files import MB, read_text
+from scaleplan.files import MB, exists, read_text
 from scaleplan.printable import printable
 from scaleplan.settings import data_file
 
@@ -190,6 +190,6 @@ def parse_team(spec: str | None) -> Team:
             raise RobotError(f"--robots {printable(spec, 60)!r}: SMART-LLM robot ids are small whole numbers")
         return smart_llm_team(int(part) for part in parts)
     path = Path(spec)
-    if not path.is_file():
+    if not exists(path) or path.is_dir():
         raise RobotError(f"--robots {printable(spec, 200)!r} is neither SMART-LLM ids like 1,2,3 nor an existing file")
     return load_team_file(path)

@@ -24,6 +24,7 @@ from scaleplan.bench.datasets import load_tasks, select
 from scaleplan.bench.jobs import JobResult, JobStatus
 from scaleplan.bench.methods import METHODS, parse_methods
 from scaleplan.bench.runner import BenchConfig, default_workers, parse_counts, run_bench
+from scaleplan.cli.numbers import whole_number
 from scaleplan.errors import InputError
 from scaleplan.llm import add_model_arguments, make_model
 from scaleplan.printable import MAX_MESSAGE_CHARS as LONG
@@ -40,9 +41,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--methods", default="scale-plan",
                         help=f"comma-separated methods or 'all' (default: scale-plan); known: {', '.join(METHODS)}")
     add_model_arguments(parser)
-    parser.add_argument("--workers", type=int, default=default_workers(),
+    parser.add_argument("--workers", type=whole_number, default=default_workers(),
                         help=f"local worker processes (default {default_workers()})")
-    parser.add_argument("--seeds", type=int, default=1, help="seeds per job, 0..K-1 (clutter placement; default 1)")
+    parser.add_argument("--seeds", type=whole_number, default=1,
+                        help="seeds per job, 0..K-1 (clutter placement; default 1)")
     parser.add_argument("--out", type=Path, default=Path("bench-out"), help="run directory (default: bench-out)")
     parser.add_argument("--category", default=None, help="only these categories (comma-separated)")
     parser.add_argument("--ids", default=None, help="only these task ids (comma-separated)")

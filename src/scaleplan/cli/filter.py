@@ -14,6 +14,7 @@ from pathlib import Path
 
 from rich.console import Console
 
+from scaleplan.cli.numbers import whole_number
 from scaleplan.domains import load_domain
 from scaleplan.domains.household import goal_for, ground_terminal_action, problem_from_scene
 from scaleplan.errors import InputError
@@ -39,7 +40,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help='terminal actions separated by ";", e.g. "PutObject(Apple,Fridge); SwitchOff(LightSwitch)"',
     )
     parser.add_argument("--robots", default=None, help="SMART-LLM robot ids like 1,2,3 or a team file (default team)")
-    parser.add_argument("--clutter", type=int, default=0, metavar="N", help="add N irrelevant objects first")
+    parser.add_argument("--clutter", type=whole_number, default=0, metavar="N", help="add N irrelevant objects first")
     parser.add_argument("--out", type=Path, default=None, metavar="DIR", help="write domain.pddl and problem.pddl")
 
 

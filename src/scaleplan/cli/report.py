@@ -18,6 +18,7 @@ from rich.table import Table as RichTable
 
 from scaleplan.bench.report import Table, build_tables, report_markdown, shows_paper
 from scaleplan.bench.store import TASK_FILES_META, open_results
+from scaleplan.cli.numbers import whole_number
 from scaleplan.errors import InputError
 from scaleplan.files import write_files
 from scaleplan.printable import MAX_MESSAGE_CHARS as LONG
@@ -32,7 +33,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--methods", default=None, help="only these methods (comma-separated)")
     parser.add_argument("--llm", default=None, help="only jobs run with this model spec")
     parser.add_argument("--no-write", action="store_true", help="print only; do not write report.md and CSV files")
-    parser.add_argument("--max-failures", type=int, default=60, help="failure rows to print (all are written)")
+    parser.add_argument("--max-failures", type=whole_number, default=60, help="failure rows to print (all are written)")
 
 
 def _rich(table: Table, limit: int | None = None) -> RichTable:

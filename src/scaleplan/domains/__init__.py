@@ -12,7 +12,9 @@ from functools import cache
 from pathlib import Path
 
 from scaleplan.errors import PDDLError
+from scaleplan.files import exists
 from scaleplan.pddl.model import Domain
+from scaleplan.printable import printable
 
 _HERE = Path(__file__).resolve().parent
 
@@ -40,6 +42,10 @@ def load_domain(name_or_path: str | Path) -> Domain:
     if key in DOMAINS:
         return _read_builtin(DOMAINS[key])
     path = Path(name_or_path)
+    if not exists(path):
+        known = ", ".join(sorted(DOMAINS))
+        raise PDDLError(printable(name_or_path, 200),
+                        f"no such domain file and not a built-in domain (built-in: {known})")
     if path.is_dir():
         raise PDDLError(str(name_or_path), "is a directory: give a PDDL domain file or a built-in domain name")
     if not path.is_file():

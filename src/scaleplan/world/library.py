@@ -18,7 +18,7 @@ from typing import Any
 
 from scaleplan import settings
 from scaleplan.errors import DataDirError, SceneError
-from scaleplan.files import MB, read_text
+from scaleplan.files import MB, exists, read_text
 from scaleplan.world.scene import Scene
 from scaleplan.world.scene_format import is_scene_document, scene_from_dict
 from scaleplan.world.thor_metadata import scene_from_metadata
@@ -144,7 +144,7 @@ def load_scene(name_or_path: str) -> Scene:
     if _FLOOR_PLAN.fullmatch(key):
         return _floor_plan(key)
     path = Path(key).expanduser()
-    if path.is_file():
+    if exists(path):
         return load_scene_file(path)
     if path.suffix.lower() == ".json" or "/" in key:
         raise SceneError(f"scene file {key!r} not found; available: {_available()}")
