@@ -135,8 +135,15 @@ def test_extract_json_on_junk_returns_or_raises_our_error(text: str) -> None:
         value = extract_json(text)
     except NoJSONError as exc:
         assert str(exc).startswith("the answer")
-    else:
-        assert isinstance(value, dict | list) or json.loads(text.strip()) == value
+    else:  # what came back was written in the text, not made up
+        assert any(_parses_to(text[i:j], value) for i in range(len(text)) for j in range(i + 1, len(text) + 1))
+
+
+def _parses_to(text: str, value: Any) -> bool:
+    try:
+        return bool(json.loads(text) == value)
+    except ValueError:
+        return False
 
 
 @settings(max_examples=100, deadline=None)

@@ -157,8 +157,9 @@ def test_random_text_never_crashes(text: str) -> None:
             result = parse(text)
         except PDDLError as exc:
             assert exc.source == "junk"
-        else:
+        else:  # accepted text must really be a definition, with the name it was given
             assert isinstance(result, (Domain, Problem))
+            assert "define" in text.lower() and result.name in text.lower()
 
 
 @settings(max_examples=150, deadline=None)

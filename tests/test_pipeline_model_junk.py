@@ -224,7 +224,8 @@ def check_outcome(outcome: PlanOutcome, mode: Mode) -> None:
 def run(data: st.DataObject, request: PlanRequest) -> None:
     try:
         outcome, artefacts = plan_instruction(request, model=scripted(data, str(request.scene)))
-    except ModelError:
+    except ModelError as exc:  # only the server's own failure may escape; junk answers are recorded failures
+        assert isinstance(exc, ModelUnreachableError) and "scripted: the server timed out" in str(exc), exc
         event("model error")
         return
     check_outcome(outcome, request.mode)
@@ -288,7 +289,8 @@ def test_model_integration_junk_is_a_failure_or_a_checked_schedule(data: st.Data
     model = ScriptedModel(lambda request: answer(data, scene, request.schema_name))
     try:
         merged = prompted.integrate(model, CallLog(), subtasks, plans, DEFAULT_TEAM, hp)
-    except ModelError:
+    except ModelError as exc:  # only the server's own failure may escape; junk answers are recorded failures
+        assert isinstance(exc, ModelUnreachableError) and "scripted: the server timed out" in str(exc), exc
         return
     event("integrate failed" if isinstance(merged, StageFailure) else "integrated")
     if isinstance(merged, StageFailure):
@@ -313,7 +315,7 @@ HTTP_CASES = {
 def test_bad_server_gives_a_stage_failure_or_a_model_error(case: str) -> None:
     replies, expected = HTTP_CASES[case]
     with ChatServer(replies * 8) as server:
-        model = make_model("openai:test-model", base_url=server.url, timeout_s=0.5, max_retries=1, backoff_s=0.0,
+        model = make_model("openai:test-model", base_url=server.url, timeout_s=3.0, max_retries=1, backoff_s=0.0,
                            no_cache=True, env={"SCALEPLAN_API_KEY": "sk-test"})
         request = PlanRequest(instruction_for("kitchen"), scene="kitchen", execute=True)
         try:

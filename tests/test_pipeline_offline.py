@@ -62,7 +62,10 @@ def test_nonsense_fails_at_propose_with_the_words() -> None:
 
 def test_an_object_missing_from_the_scene_is_reported_not_planned() -> None:
     outcome, _ = plan_instruction(PlanRequest("Put the toilet paper in the fridge", scene="kitchen"))
-    assert outcome.failure is not None or (outcome.proposal is not None and outcome.proposal.ungrounded)
+    assert outcome.failure is not None and outcome.failure.stage is Stage.PROPOSE
+    assert "toilet paper" in outcome.failure.message
+    assert outcome.proposal is not None and "toilet paper" in outcome.proposal.ungrounded
+    assert outcome.schedule is None
 
 
 REAL_SCENE_INSTRUCTIONS = [

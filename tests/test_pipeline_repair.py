@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 from scaleplan.llm.scripted import ScriptedModel
-from scaleplan.pipeline.outcome import Mode, Stage
+from scaleplan.pipeline.outcome import Mode
 from scaleplan.pipeline.request import PlanRequest
 from scaleplan.pipeline.run import plan_instruction
 
@@ -50,6 +50,6 @@ def test_scale_plan_mode_runs_the_flawed_plan_as_written(fixture: str, inserted:
     outcome, _ = plan_instruction(plan_request, model=model)
     assert not outcome.repairs
     assert outcome.validation is not None and not outcome.validation.valid
-    assert outcome.failure is None or outcome.failure.stage is not Stage.VALIDATE
+    assert outcome.failure is None  # the paper's method does not stop at an invalid plan: it runs it
     assert outcome.execution is not None and outcome.execution.first_failure is not None
     assert outcome.score is not None and not outcome.score.complete

@@ -141,7 +141,7 @@ def test_embedding_similarity_finds_meaning() -> None:
     assert sim.nearest("refrigerator unit", types)[0] == "Fridge"  # type: ignore[index]
     assert sim.nearest("coffee mug", types)[0] == "Mug"  # type: ignore[index]
     assert sim.nearest("asdfgh", types) is None
-    assert sim.nearest("refrigerator unit", types) == sim.nearest("refrigerator unit", types)
+    assert EmbeddingSimilarity().nearest("refrigerator unit", types) == "Fridge"  # a fresh model agrees
 
 
 @needs_embed

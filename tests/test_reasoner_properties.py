@@ -37,6 +37,13 @@ def _check(text: str) -> Interpretation:
     return first
 
 
+def test_the_checks_see_a_plain_instruction() -> None:
+    """The property checks below would also pass a reasoner that returns nothing; this one would not."""
+    first = _check("put the apple in the fridge and turn off the light")
+    assert {str(a) for a in first.terminal_actions} >= {"SwitchOff(LightSwitch)"}
+    assert any(g.name == "Fridge" and "Apple" in g.contains for g in first.goals)
+
+
 @settings(max_examples=150, deadline=None)
 @given(st.text(max_size=200))
 def test_any_text(text: str) -> None:
