@@ -38,6 +38,9 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tests"))
 
 from llm_server import FAULTS, ChatServer, always  # noqa: E402
+from test_hardening import _overwrite_pages  # noqa: E402
+from test_hardening import _robots as _robots_yaml  # noqa: E402
+from test_hardening import _task as _task_line  # noqa: E402
 
 DOCUMENTED = frozenset({0, 2, 3, 4, 5})
 LIGHT_TASKS = ROOT / "tests" / "fixtures" / "bench" / "light-tasks.jsonl"
@@ -126,19 +129,6 @@ def _write(name: str, text: str | bytes) -> Callable[[Path], None]:
     return setup
 
 
-def _task_line(task_id: str = "t1", **fields: object) -> str:
-    import json
-    record: dict[str, object] = {"id": task_id, "floor_plan": "kitchen", "category": "simple",
-                                 "task": "Switch off the light", "robot list": [1], "robots": "default",
-                                 "object_states": [{"name": "LightSwitch", "contains": [], "state": "OFF"}]}
-    record.update(fields)
-    return json.dumps(record)
-
-
-def _robots_yaml(name: str = "robot1", extra: str = "") -> str:
-    return f"robots:\n  - name: {name!r}\n    skills: [GoToObject, SwitchOff, SwitchOn]\n{extra}"
-
-
 def _team(n: int) -> str:
     return "robots:\n" + "".join(f"  - name: r{i}\n    skills: [GoToObject, SwitchOff]\n" for i in range(n))
 
@@ -152,10 +142,7 @@ def _damage(path: Path, how: str) -> None:
     if how == "empty":
         path.write_bytes(b"")
     elif how == "pages":
-        data = bytearray(path.read_bytes())
-        for offset in range(4096, len(data), 4096):  # every page after the header page
-            data[offset + 8: offset + 200] = b"\xa5" * 192
-        path.write_bytes(bytes(data))
+        _overwrite_pages(path)
     else:
         db = sqlite3.connect(path)
         if how == "row":

@@ -72,7 +72,7 @@ FILES: dict[str, Callable[[], str]] = {
     "negative-mass.json": lambda: _kitchen_with_egg_mass(-1.0),
     "dup.pddl": lambda: "(define (domain d) (:predicates (p ?a ?b)) (:action a :parameters (?x ?x) "
                         ":precondition (p ?x ?x) :effect (not (p ?x ?x))))",
-    "big.pddl": lambda: "(define (domain d) (:predicates " + "(p) " * 1_200_000 + "))",
+    "big.pddl": lambda: "(define (domain d) (:predicates " + "(p) " * 300_000 + "))",
 }
 
 # (command line with {tmp}/FILE, exit code, words the error must contain)
@@ -100,7 +100,7 @@ CASES: list[tuple[str, int, str]] = [
     (f"plan '{LIGHT}' --llm openai:m --base-url ftp://host/v1", 2, "http:// or https://"),
     ("bench --tasks /dev/zero --out {tmp}/r", 2, "not a regular file"),
     ("solve --domain household --problem /dev/zero", 2, "not a regular file"),
-    ("graph --domain {tmp}/big.pddl", 2, "larger than the 4 MB"),
+    ("graph --domain {tmp}/big.pddl", 2, "larger than the 1 MB"),
     (f"plan '{LIGHT}' --scene /dev/zero", 2, "scene"),
     (f"plan '{LIGHT}' --llm scripted:/dev/zero", 5, "not a regular file"),
     (f"plan '{LIGHT}' --robots {{tmp}}/laughs.yaml", 2, "aliases"),

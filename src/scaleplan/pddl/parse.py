@@ -269,21 +269,23 @@ def _check_constants_used(domain: Domain, source: str) -> None:
 
 def read_domain(path: Path | str) -> Domain:
     """Read and parse a domain file; PDDLError if it cannot be read or parsed."""
-    return parse_domain(_read(Path(path)), str(path))
+    return parse_domain(_read(Path(path), MAX_DOMAIN_BYTES), str(path))
 
 
 def read_problem(path: Path | str, domain: Domain) -> Problem:
     """Read and parse a problem file for ``domain``; PDDLError if it cannot be read or parsed."""
-    return parse_problem(_read(Path(path)), domain, str(path))
+    return parse_problem(_read(Path(path), MAX_PROBLEM_BYTES), domain, str(path))
 
 
-MAX_PDDL_BYTES = 4 * MB
-"""Largest PDDL file read (a 10 000-object problem is about 1 MB; a domain a few KB)."""
+MAX_DOMAIN_BYTES = 1 * MB
+"""Largest domain file read (the household domain is 20 KB)."""
+MAX_PROBLEM_BYTES = 16 * MB
+"""Largest problem file read (a 10 000-object problem is about 1 MB)."""
 
 
-def _read(path: Path) -> str:
+def _read(path: Path, limit: int) -> str:
     try:
-        data = read_bytes(path, limit=MAX_PDDL_BYTES)
+        data = read_bytes(path, limit=limit)
     except OSError as exc:
         raise PDDLError(str(path), f"cannot read the file ({exc.strerror or exc}): check the path") from None
     try:
