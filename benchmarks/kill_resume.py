@@ -3,7 +3,7 @@
     .venv/bin/python benchmarks/kill_resume.py [--kills 12] [--seed 0] [--workers 2]
 
 Each round starts the same bench command on one run directory and sends SIGKILL to its whole
-process group (the CLI and its worker processes) after a random 1-6 s; after the last kill the
+process group (the CLI and its worker processes) after a random 4-16 s; after the last kill the
 command runs to the end. Printed: the rows stored after each kill, and at the end the rows expected,
 the rows stored, rows lost, duplicate keys, rows that do not parse, and SQLite's integrity check.
 """
@@ -60,7 +60,7 @@ def main() -> int:
         for _ in range(args.kills):
             process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                                        start_new_session=True)
-            time.sleep(rng.uniform(1.0, 6.0))
+            time.sleep(rng.uniform(4.0, 16.0))
             if process.poll() is None:
                 os.killpg(process.pid, signal.SIGKILL)
             process.wait()
