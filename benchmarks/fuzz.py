@@ -162,6 +162,11 @@ def _bench(out: str, *more: str) -> tuple[str, ...]:
             "--out", out, *more)
 
 
+def _bench_file(out: str, *more: str) -> tuple[str, ...]:
+    """A bench over the case's own {tmp}/tasks.jsonl."""
+    return ("bench", "--tasks", "{tmp}/tasks.jsonl", "--workers", "1", "--quiet", "--out", out, *more)
+
+
 def table_cases() -> list[Case]:
     """The bad inputs of tests/test_cli_bad_input.py (its table, run as a user runs them)."""
     import shlex
@@ -199,8 +204,8 @@ def issue_cases(servers: dict[str, str]) -> list[Case]:
              setup=_write("r.yaml", _robots_yaml("[/]"))),
         Case("markup", "markup in error message", ("filter", "--scene", "[/]nosuch", "--goal-actions",
              "SwitchOff(LightSwitch)"), BAD, shows("[/]nosuch")),
-        Case("markup", "bench task with markup", _bench("{tmp}/run"), frozenset({0}), no_escape,
-             setup=_write("tasks.jsonl", _task_line("[/]t\x1b[2J", task=f"{light} [/]"))),
+        Case("markup", "bench task with markup", _bench_file("{tmp}/run"), frozenset({0}), no_escape,
+             setup=_write("tasks.jsonl", _task_line("[/]t", task=f"{light} [/] \x1b[2J"))),
         # Deep nesting.
         Case("nesting", "task line nested 5000 deep", ("bench", "--tasks", "{tmp}/deep.jsonl", "--out", "{tmp}/o"),
              BAD, setup=_write("deep.jsonl", "[" * 5000 + "]" * 5000 + "\n")),
@@ -215,16 +220,16 @@ def issue_cases(servers: dict[str, str]) -> list[Case]:
         Case("nesting", "PDDL nested 10000 deep", ("graph", "--domain", "{tmp}/deep.pddl"), BAD,
              setup=_write("deep.pddl", "(" * 10000 + ")" * 10000)),
         # Task ids.
-        Case("task ids", "300-character task id", _bench("{tmp}/run"), frozenset({0}), says(),
+        Case("task ids", "300-character task id", _bench_file("{tmp}/run"), BAD, says("1 to 120"),
              setup=_write("tasks.jsonl", _task_line("x" * 300))),
-        Case("task ids", "empty task id", _bench("{tmp}/run"), BAD,
+        Case("task ids", "empty task id", _bench_file("{tmp}/run"), BAD,
              setup=_write("tasks.jsonl", _task_line(""))),
-        Case("task ids", "blank task id", _bench("{tmp}/run"), BAD,
+        Case("task ids", "blank task id", _bench_file("{tmp}/run"), BAD,
              setup=_write("tasks.jsonl", _task_line("   "))),
         Case("task ids", "ids a/b and a_b", ("bench", "--tasks", "{tmp}/tasks.jsonl", "--workers", "1", "--quiet",
              "--out", "{tmp}/run"), frozenset({0}), lambda d: _two_log_dirs(d),
              setup=_write("tasks.jsonl", _task_line("a/b") + "\n" + _task_line("a_b") + "\n")),
-        Case("task ids", "id with control characters", _bench("{tmp}/run"), ANY, no_escape,
+        Case("task ids", "id with control characters", _bench_file("{tmp}/run"), ANY, no_escape,
              setup=_write("tasks.jsonl", _task_line("t\x1b]0;x\x07\n"))),
         # int() limits and bad addresses.
         Case("numbers", "--robots superscript two", (*plan, light, "--robots", "²"), BAD),
@@ -234,7 +239,7 @@ def issue_cases(servers: dict[str, str]) -> list[Case]:
              "SwitchOff(LightSwitch)", "--clutter", "9" * 5000), BAD),
         Case("numbers", "bench --clutter 5000 digits", _bench("{tmp}/run", "--clutter", "9" * 5000), BAD,
              setup=_write("tasks.jsonl", _task_line())),
-        Case("numbers", "task robot id 5000 digits", _bench("{tmp}/run"), BAD,
+        Case("numbers", "task robot id 5000 digits", _bench_file("{tmp}/run"), BAD,
              setup=_write("tasks.jsonl", _task_line(**{"robot list": ["R"]}).replace('"R"', "9" * 5000))),
         Case("server", "base URL with a broken IPv6 host", (*plan, light, "--llm", "openai:m", "--base-url",
              "http://[::1/v1"), BAD, says("--base-url")),
@@ -256,7 +261,7 @@ def issue_cases(servers: dict[str, str]) -> list[Case]:
         Case("files", "--domain /dev/zero", ("graph", "--domain", "/dev/zero"), BAD),
         Case("files", "--scene /dev/zero", (*plan, light, "--scene", "/dev/zero"), BAD),
         Case("files", "--robots /dev/zero", (*plan, light, "--robots", "/dev/zero"), BAD),
-        Case("files", "scripted:/dev/zero", (*plan, light, "--llm", "scripted:/dev/zero"), BAD),
+        Case("files", "scripted:/dev/zero", (*plan, light, "--llm", "scripted:/dev/zero"), frozenset({5})),
         Case("files", "--tasks a directory", ("bench", "--tasks", "{tmp}", "--out", "{tmp}/o"), BAD),
         Case("files", "--tasks 40 MB", ("bench", "--tasks", "{tmp}/big.jsonl", "--out", "{tmp}/o"), BAD,
              setup=_write("big.jsonl", (_task_line() + "\n") * 200_000)),
@@ -297,7 +302,7 @@ def issue_cases(servers: dict[str, str]) -> list[Case]:
         # Bounds.
         Case("bounds", "filter --clutter 1000000", ("filter", "--scene", "kitchen", "--goal-actions",
              "SwitchOff(LightSwitch)", "--clutter", "1000000"), BAD),
-        Case("bounds", "bench --seeds 10^9", _bench("{tmp}/run", "--seeds", "1000000000"), BAD,
+        Case("bounds", "bench --seeds 10^9", _bench_file("{tmp}/run", "--seeds", "1000000000"), BAD,
              setup=_write("tasks.jsonl", _task_line())),
         Case("bounds", "bench --workers 10^6", _bench("{tmp}/run", "--workers", "1000000"), BAD),
         Case("bounds", "error echoes a 100 000-character line", ("bench", "--tasks", "{tmp}/t.jsonl", "--out",
@@ -463,7 +468,7 @@ def main() -> int:
     parser.add_argument("--limit-s", type=float, default=60.0, help="a case still running after this is a hang")
     parser.add_argument("--random", type=int, default=60, help="generated cases (default 60)")
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--only", default=None, help="only cases whose kind or name contains this")
+    parser.add_argument("--only", default=None, help="only cases whose kind or name has one of these (comma-separated)")
     parser.add_argument("--show", default="", help="list the cases of these bins (comma-separated), or 'all'")
     args = parser.parse_args()
     servers: dict[str, ChatServer] = {}
@@ -474,7 +479,8 @@ def main() -> int:
         cases = table_cases() + issue_cases({k: s.url for k, s in servers.items()}) + random_cases(args.random,
                                                                                                    args.seed)
         if args.only:
-            cases = [c for c in cases if args.only in c.kind or args.only in c.name]
+            wanted = args.only.split(",")
+            cases = [c for c in cases if any(w in c.kind or w in c.name for w in wanted)]
         tally = Tally()
         kinds: dict[str, dict[str, int]] = {}
         started = time.monotonic()

@@ -218,7 +218,11 @@ def check_outcome(outcome: PlanOutcome, mode: Mode) -> None:
         assert step.robot in team, step
     if mode is Mode.VERIFIED:
         assert outcome.validation is not None and outcome.validation.valid
-        assert outcome.score is None or outcome.score.complete, (outcome.score, outcome.proposal, outcome.subtasks)
+        # A goal the domain cannot express (two apples in a one-apple scene) is left out with a note, not planned:
+        # then the plan is valid for the rest and the score says what is unmet.
+        left_out = any("not expressible" in note for note in outcome.notes)
+        assert outcome.score is None or outcome.score.complete or left_out, (outcome.score, outcome.proposal,
+                                                                             outcome.subtasks)
 
 
 def run(data: st.DataObject, request: PlanRequest) -> None:
