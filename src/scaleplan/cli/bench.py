@@ -25,9 +25,12 @@ from scaleplan.bench.datasets import load_tasks, select
 from scaleplan.bench.jobs import JobResult, JobStatus
 from scaleplan.bench.methods import METHODS, parse_methods
 from scaleplan.bench.runner import BenchConfig, default_workers, parse_counts, run_bench
+from scaleplan.cli.numbers import whole_number
 from scaleplan.cli.output import PIPED_WIDTH, stdout_console
 from scaleplan.errors import InputError
 from scaleplan.llm import add_model_arguments, make_model
+from scaleplan.printable import MAX_MESSAGE_CHARS as LONG
+from scaleplan.printable import markup_safe, printable
 
 
 def _names(value: str | None) -> list[str] | None:
@@ -40,9 +43,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--methods", default="scale-plan",
                         help=f"comma-separated methods or 'all' (default: scale-plan); known: {', '.join(METHODS)}")
     add_model_arguments(parser)
-    parser.add_argument("--workers", type=int, default=default_workers(),
+    parser.add_argument("--workers", type=whole_number, default=default_workers(),
                         help=f"local worker processes (default {default_workers()})")
-    parser.add_argument("--seeds", type=int, default=1, help="seeds per job, 0..K-1 (clutter placement; default 1)")
+    parser.add_argument("--seeds", type=whole_number, default=1,
+                        help="seeds per job, 0..K-1 (clutter placement; default 1)")
     parser.add_argument("--out", type=Path, default=Path("bench-out"), help="run directory (default: bench-out)")
     parser.add_argument("--category", default=None, help="only these categories (comma-separated)")
     parser.add_argument("--ids", default=None, help="only these task ids (comma-separated)")
@@ -68,7 +72,7 @@ def run(args: argparse.Namespace) -> int:
     make_model(args.llm, base_url=args.base_url, timeout_s=args.llm_timeout, no_cache=True)
     task_set = load_tasks(args.tasks, skip_bad=args.skip_bad)
     for problem in task_set.skipped:
-        console.print(f"[yellow]skipped[/yellow] {problem}", highlight=False)
+        console.print(f"[yellow]skipped[/yellow] {markup_safe(problem, LONG)}", highlight=False)
     tasks = select(task_set.tasks, categories=_names(args.category), ids=_names(args.ids),
                    floor_plans=_names(args.floor_plan))
     if not tasks:
@@ -103,26 +107,32 @@ def run(args: argparse.Namespace) -> int:
         progress.update(bar, total=todo)
         counts["total"] = todo
         if already:
-            console.print(f"resuming: {already} job(s) already in {args.out}", highlight=False)
+            console.print(f"resuming: {already} job(s) already in {markup_safe(args.out)}", highlight=False)
         if lines:
             log.print(f"bench: {todo} job(s) to run", markup=False)
 
     def finished(result: JobResult) -> None:
         mark = "ok" if result.complete else result.status.value if result.status is not JobStatus.RAN else "unmet"
-        progress.update(bar, advance=1, last=f"{result.key.task_id} {result.key.method}: {mark}")
+        progress.update(bar, advance=1, last=markup_safe(f"{result.key.task_id} {result.key.method}: {mark}", 80))
         counts["done"] += 1
         if lines:
-            log.print(f"[{counts['done']}/{counts['total']}] {time.monotonic() - began:.0f} s  "
-                      f"{result.key.task_id} {result.key.method} clutter {result.key.clutter} "
-                      f"seed {result.key.seed}: {mark}", markup=False)
+            log.print(printable(f"[{counts['done']}/{counts['total']}] {time.monotonic() - began:.0f} s  "
+                                f"{result.key.task_id} {result.key.method} clutter {result.key.clutter} "
+                                f"seed {result.key.seed}: {mark}"), markup=False)
 
     with progress:
         summary = run_bench(tasks, config, args.out, on_start=started, on_result=finished)
+    for problem in summary.unwritten_logs[:10]:
+        console.print(f"[yellow]logs not written[/yellow] (the row is stored): {markup_safe(problem)}",
+                      highlight=False)
+    if len(summary.unwritten_logs) > 10:
+        console.print(f"[yellow]logs not written[/yellow] for {len(summary.unwritten_logs) - 10} more job(s)")
     out = stdout_console()
+    where = markup_safe(args.out)
     out.print(
         f"{summary.total} job(s): {summary.already_done} already done, {summary.ran} ran, "
-        f"{summary.errors} error(s), {summary.needs_model} need a model; results in {args.out}/results.sqlite",
+        f"{summary.errors} error(s), {summary.needs_model} need a model; results in {where}/results.sqlite",
         highlight=False,
     )
-    out.print(f"tables: scaleplan report {args.out}", highlight=False)
+    out.print(f"tables: scaleplan report {where}", highlight=False)
     return 0

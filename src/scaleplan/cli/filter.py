@@ -23,17 +23,21 @@ from pathlib import Path
 
 from rich.console import Console
 
+from scaleplan.cli.numbers import whole_number
 from scaleplan.domains import load_domain
 from scaleplan.domains.household import goal_for, ground_terminal_action, problem_from_scene
 from scaleplan.errors import InputError
+from scaleplan.files import write_files
 from scaleplan.graph.filtering import FILTER_MODES, FilteredProblem, filter_problem
 from scaleplan.pddl.model import Domain, Problem
 from scaleplan.pddl.parse import read_problem
 from scaleplan.pddl.write import domain_to_pddl, problem_to_pddl
 from scaleplan.planners.grounding import GroundAction
+from scaleplan.printable import MAX_MESSAGE_CHARS as LONG
+from scaleplan.printable import markup_safe, printable
 from scaleplan.robots import parse_team
 from scaleplan.task import TerminalAction
-from scaleplan.world.clutter import add_clutter
+from scaleplan.world.clutter import MAX_CLUTTER, add_clutter
 from scaleplan.world.library import load_scene
 
 
@@ -54,7 +58,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--mode", choices=FILTER_MODES, default="graph", help="default: graph (the paper's)")
     parser.add_argument("--robots", default=None, help="SMART-LLM robot ids like 1,2,3 or a team file (default team)")
-    parser.add_argument("--clutter", type=int, default=0, metavar="N", help="add N irrelevant objects to the scene")
+    parser.add_argument("--clutter", type=whole_number, default=0, metavar="N", help="add N irrelevant objects first")
     parser.add_argument("--out", type=Path, default=None, metavar="DIR", help="write domain.pddl and problem.pddl")
 
 
@@ -89,11 +93,13 @@ def run(args: argparse.Namespace) -> int:
         names: dict[str, str] = {}
     else:
         result, names = _filter_scene(args, domain, console)
-    console.print(f"[bold]goal:[/bold] {' '.join(str(g) for g in result.problem.goal) or '-'}", markup=True)
-    console.print(f"[bold]graph search[/bold] (backward DFS): {', '.join(result.graph_actions) or '-'}", markup=True)
+    m = markup_safe
+    console.print(f"[bold]goal:[/bold] {m(' '.join(str(g) for g in result.problem.goal), LONG) or '-'}", markup=True)
+    console.print(f"[bold]graph search[/bold] (backward DFS): {m(', '.join(result.graph_actions), LONG) or '-'}",
+                  markup=True)
     console.print(
         f"[bold]A_fil[/bold] ({result.mode}) {len(result.kept_actions)}/{result.full_action_count} actions "
-        f"({result.action_ratio:.1%}): {', '.join(result.kept_actions)}",
+        f"({result.action_ratio:.1%}): {m(', '.join(result.kept_actions), LONG)}",
         markup=True,
     )
     console.print(
@@ -102,15 +108,14 @@ def run(args: argparse.Namespace) -> int:
         markup=True,
     )
     for name in result.relevant_objects:
-        console.print(f"  {name} ({names[name]})" if name in names else f"  {name}", markup=False)
+        console.print(printable(f"  {name} ({names[name]})" if name in names else f"  {name}"), markup=False)
     if args.out is not None:
         try:
-            args.out.mkdir(parents=True, exist_ok=True)
-            (args.out / "domain.pddl").write_text(domain_to_pddl(result.domain))
-            (args.out / "problem.pddl").write_text(problem_to_pddl(result.problem))
+            write_files(args.out, {"domain.pddl": domain_to_pddl(result.domain),
+                                   "problem.pddl": problem_to_pddl(result.problem)})
         except OSError as exc:
             raise InputError(f"cannot write to {args.out}: {exc.strerror or exc}") from None
-        console.print(f"wrote {args.out / 'domain.pddl'} and {args.out / 'problem.pddl'}", markup=False)
+        console.print(printable(f"wrote {args.out / 'domain.pddl'} and {args.out / 'problem.pddl'}"), markup=False)
     return 0
 
 
@@ -123,7 +128,8 @@ def _filter_pddl(args: argparse.Namespace, domain: Domain, console: Console) -> 
         raise InputError("--goal-actions is empty: give ground actions like (pick ?r obj1 loca)")
     if not terminal and not problem.goal:
         raise InputError("the problem has no goal: give --goal-actions")
-    console.print(f"[bold]terminal actions:[/bold] {'; '.join(str(t) for t in terminal) or '-'}", markup=True)
+    console.print(f"[bold]terminal actions:[/bold] {markup_safe('; '.join(str(t) for t in terminal), LONG) or '-'}",
+                  markup=True)
     return filter_problem(domain, problem, terminal, mode=args.mode)
 
 
@@ -132,6 +138,8 @@ def _filter_scene(args: argparse.Namespace, domain: Domain, console: Console) ->
         raise InputError(f"--scene builds problems for the household domain; for {domain.name} give --problem FILE")
     if args.clutter < 0:
         raise InputError(f"--clutter must be 0 or more, got {args.clutter}")
+    if args.clutter > MAX_CLUTTER:
+        raise InputError(f"--clutter must be at most {MAX_CLUTTER}, got {args.clutter}")
     if args.goal_actions is None:
         raise InputError("--scene needs --goal-actions, e.g. \"PutObject(Apple,Fridge)\"")
     scene = load_scene(args.scene)
@@ -144,5 +152,6 @@ def _filter_scene(args: argparse.Namespace, domain: Domain, console: Console) ->
         raise InputError("--goal-actions is empty: give actions like PutObject(Apple,Fridge)")
     terminal = [ground_terminal_action(hp, scene, a) for a in actions]
     goal = goal_for(hp, terminal)
-    console.print(f"[bold]terminal actions:[/bold] {'; '.join(str(t) for t in terminal)}", markup=True)
+    console.print(f"[bold]terminal actions:[/bold] {markup_safe('; '.join(str(t) for t in terminal), LONG)}",
+                  markup=True)
     return filter_problem(domain, hp.problem, terminal, goal, mode=args.mode), dict(hp.object_ids)

@@ -22,12 +22,14 @@ from pathlib import Path
 
 from scaleplan.cli.output import stdout_console
 from scaleplan.errors import InputError
+from scaleplan.llm.openai_backend import DEFAULT_TIMEOUT_S
 from scaleplan.pipeline.outcome import Mode, PlanOutcome, Stage
 from scaleplan.pipeline.report import outcome_json, render_outcome, write_outputs
 from scaleplan.pipeline.request import Filtering, PlanRequest
 from scaleplan.pipeline.run import plan_instruction
 from scaleplan.pipeline.translate import is_ithor_scene
 from scaleplan.planners.registry import PLANNERS
+from scaleplan.printable import markup_safe
 from scaleplan.sim.thor import PLATFORMS
 
 EXIT_NO_PLAN = 3
@@ -66,8 +68,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="write plan.json, plan.py, report.html, domain.pddl, problem.pddl, per-subtask "
                              "PDDL problems and plans, calls.jsonl and (with --execute) trace.jsonl here")
     parser.add_argument("--no-cache", action="store_true", help="do not read or write the model response cache")
-    parser.add_argument("--llm-timeout", type=float, default=60.0, metavar="S",
-                        help="seconds per model request before it counts as failed (default: 60)")
+    parser.add_argument("--llm-timeout", type=float, default=DEFAULT_TIMEOUT_S, metavar="S",
+                        help=f"seconds one model call may take in all, retries included, however the server "
+                             f"behaves (default {DEFAULT_TIMEOUT_S:g}; connecting gives up after 5 s)")
     parser.add_argument("--json", action="store_true", help="print the outcome as JSON instead of tables")
     parser.add_argument("--allow-partial", action="store_true",
                         help="exit 0 even when part of the instruction was not understood (default: exit 6)")
@@ -123,8 +126,8 @@ def report(outcome: PlanOutcome, out: Path | None, *, as_json: bool, allow_parti
     else:
         render_outcome(console, outcome)
         if written:
-            console.print(f"[dim]wrote {', '.join(written)} to {out}[/dim]")
+            console.print(f"[dim]wrote {', '.join(written)} to {markup_safe(out)}[/dim]")
             if "plan.py" in written and not is_ithor_scene(outcome.scene):
-                console.print(f"plan.py is for scaleplan's built-in scene {outcome.scene!r}, which real AI2-THOR "
-                              "does not have: it cannot run on real AI2-THOR (plan on a FloorPlanN scene for that)")
+                console.print(f"plan.py is for scaleplan's built-in scene {markup_safe(outcome.scene)!r}, which real "
+                              "AI2-THOR does not have: it cannot run on real AI2-THOR (plan on a FloorPlanN scene)")
     return exit_code(outcome, allow_partial=allow_partial)

@@ -18,6 +18,8 @@ from scaleplan.errors import InputError, PlanningError
 from scaleplan.pddl.parse import read_problem
 from scaleplan.planners.fast_downward import sas_plan_text
 from scaleplan.planners.registry import PLANNERS
+from scaleplan.printable import MAX_MESSAGE_CHARS as LONG
+from scaleplan.printable import markup_safe, printable
 from scaleplan.validator import validate_plan
 
 
@@ -38,19 +40,19 @@ def run(args: argparse.Namespace) -> int:
     problem = read_problem(args.problem, domain)
     result = PLANNERS[args.planner].solve(domain, problem, timeout=args.timeout)
     console = stdout_console()
-    console.print(f"[bold]{args.planner}[/bold] on {problem.name}: {result.status.value} in {result.seconds:.3f} s "
-                  f"- {result.message}", markup=True)
+    console.print(f"[bold]{args.planner}[/bold] on {markup_safe(problem.name)}: {result.status.value} in "
+                  f"{result.seconds:.3f} s - {markup_safe(result.message, LONG)}", markup=True)
     if not result.solved:
         raise PlanningError(f"{args.planner} found no plan for {problem.name}: {result.message}")
     for i, action in enumerate(result.plan):
-        console.print(f"{i:4d}  {action}", markup=False)
+        console.print(f"{i:4d}  {printable(action)}", markup=False)
     validation = validate_plan(domain, problem, result.plan)
     style = "green" if validation.valid else "red"
-    console.print(f"[{style}]validation: {validation.message}[/{style}]")
+    console.print(f"[{style}]validation: {markup_safe(validation.message, LONG)}[/{style}]")
     if args.plan_file is not None:
         try:
             args.plan_file.write_text(sas_plan_text(result.plan), encoding="utf-8")
         except OSError as exc:
             raise InputError(f"cannot write --plan-file {args.plan_file}: {exc.strerror or exc}") from None
-        console.print(f"wrote {args.plan_file}", markup=False)
+        console.print(printable(f"wrote {args.plan_file}"), markup=False)
     return 0 if validation.valid else 1

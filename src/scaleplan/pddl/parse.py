@@ -22,10 +22,12 @@ from __future__ import annotations
 
 import functools
 import re
+from itertools import pairwise
 from pathlib import Path
 from typing import Any
 
 from scaleplan.errors import PDDLError
+from scaleplan.files import MB, read_bytes
 from scaleplan.pddl.model import (
     EQUALITY,
     ROOT_TYPE,
@@ -99,10 +101,23 @@ def _lark_message(exc: Exception) -> str:
     return text.splitlines()[0] if len(text) < 300 else text[:300] + "..."
 
 
+def _check_parameters(tree: SExpr, source: str) -> None:
+    """Refuse an action whose parameter list names a variable twice, ``(?x ?x)``: read as one, it is wrong."""
+    for form in tree[2:] if isinstance(tree, list) else ():
+        if not (isinstance(form, list) and form and form[0] == ":action" and len(form) > 1):
+            continue
+        for key, value in pairwise(form):
+            if key == ":parameters" and isinstance(value, list):
+                names = [v for v in value if isinstance(v, str) and v.startswith("?")]
+                repeated = sorted({n for n in names if names.count(n) > 1})
+                if repeated:
+                    raise PDDLError(source, f"action {form[1]}: parameter {', '.join(repeated)} is listed twice")
+
+
 def parse_domain(text: str, source: str = "<string>") -> Domain:
     """The domain in ``text``; PDDLError(source, what) on any malformed or unsupported input."""
     text = _check_text(text, source)
-    read_sexpr(text, source)  # clear messages for unbalanced parentheses, before Lark's
+    _check_parameters(read_sexpr(text, source), source)  # clear messages before Lark's, which are not
     from pddl.parser.domain import DomainTransformer
 
     try:
@@ -289,17 +304,23 @@ def _check_constants_used(domain: Domain, source: str) -> None:
 
 def read_domain(path: Path | str) -> Domain:
     """Read and parse a domain file; PDDLError if it cannot be read or parsed."""
-    return parse_domain(_read(Path(path)), str(path))
+    return parse_domain(_read(Path(path), MAX_DOMAIN_BYTES), str(path))
 
 
 def read_problem(path: Path | str, domain: Domain) -> Problem:
     """Read and parse a problem file for ``domain``; PDDLError if it cannot be read or parsed."""
-    return parse_problem(_read(Path(path)), domain, str(path))
+    return parse_problem(_read(Path(path), MAX_PROBLEM_BYTES), domain, str(path))
 
 
-def _read(path: Path) -> str:
+MAX_DOMAIN_BYTES = 1 * MB
+"""Largest domain file read (the household domain is 20 KB)."""
+MAX_PROBLEM_BYTES = 16 * MB
+"""Largest problem file read (a 10 000-object problem is about 1 MB)."""
+
+
+def _read(path: Path, limit: int) -> str:
     try:
-        data = path.read_bytes()
+        data = read_bytes(path, limit=limit)
     except OSError as exc:
         raise PDDLError(str(path), f"cannot read the file ({exc.strerror or exc}): check the path") from None
     try:

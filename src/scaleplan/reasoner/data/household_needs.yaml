@@ -199,6 +199,16 @@ needs:
       - I want to take a nap
       - I'm calling it a night
       - getting ready for bed
+      - I can barely keep my eyes open
+      - I'm shattered, I'm heading upstairs
+      - I'm done for the day, lights out
+      - I need to be up at five tomorrow
+      - I keep yawning, I should crash
+      - I'm about to hit the sack
+      - I could do with forty winks
+      - my eyelids are drooping
+      - I'm turning in, see you in the morning
+      - I'm going to lie down for a while
     goals:
       - {role: room_light, state: "OFF", why: sleeping needs the room dark}
       - {role: lamp, state: "OFF", when: ["on"], why: a lamp that is on would keep the room bright}
@@ -217,6 +227,15 @@ needs:
       - I want it dark for the film
       - it's movie night
       - make it cosy and dark so we can see the film properly
+      - we've got popcorn and a new release to stream
+      - I want a proper cinema feel in the lounge
+      - let's put something on and get the popcorn
+      - we're having a horror flick marathon tonight
+      - the blu-ray just arrived, let's see it tonight
+      - I'm dying to see that new thriller
+      - the picture is washed out, I want it like a cinema
+      - time to settle in for a double feature
+      - let's stream something good and cuddle up
     goals:
       - {role: room_light, state: "OFF", why: a film is watched in the dark}
       - {role: lamp, state: "OFF", when: ["on"], why: lamps glare on the screen}
@@ -233,6 +252,14 @@ needs:
       - can you make it darker in here
       - I want the room completely dark
       - dim everything down please
+      - it's too light in here for me
+      - I want this room like a cave
+      - I'd like no light at all in here
+      - can we cut out all the light
+      - I'd like to rest with no light at all
+      - I want to doze this afternoon with no light
+      - I'd like the room as black as possible
+      - knock the lighting right down
     goals:
       - {role: room_light, state: "OFF", why: the main light off}
       - {role: lamp, state: "OFF", when: ["on"], why: lamps off}
@@ -249,6 +276,15 @@ needs:
       - I want to curl up with a book
       - time to read the paper
       - I can't see the page
+      - I've got a few chapters left of my thriller
+      - I fancy getting lost in a good story
+      - I want to finish this paperback tonight
+      - I'm going to flick through the morning paper
+      - I've just picked up a new crime novel
+      - I want to catch up on my book club pick
+      - I'm squinting at these pages
+      - the print is too small to make out in this light
+      - a quiet hour with a story sounds perfect
     goals:
       - {role: reading_light, pick: first, state: "ON", when: ["off"],
          why: "reading needs light: a lamp first, if no light is on"}
@@ -266,6 +302,15 @@ needs:
       - make me a cup of tea please
       - something hot to drink would be lovely
       - I need my caffeine
+      - I need a jolt to get going
+      - I'm dying for a flat white with an extra shot
+      - a warm mug of something would hit the spot
+      - I haven't had my morning java yet
+      - a double shot would sort me out
+      - I could murder a mocha
+      - fancy a cup of joe
+      - I need something strong and black
+      - my mug is empty and I need a refill
     goals:
       - {role: coffee_maker, state: "ON", holds: hot_drink_vessel, why: the coffee machine brews into a mug}
       - {role: hot_drink_vessel, pick: first, state: FILLED, unless_present: [coffee_maker],
@@ -282,6 +327,15 @@ needs:
       - I'd love a cup of tea
       - put the kettle on, would you
       - time for a brew
+      - I fancy a nice Darjeeling
+      - fancy a spot of Earl Grey with a biscuit
+      - shall we have a pot of Assam
+      - a mug of Yorkshire would be lovely
+      - a nice mug of chamomile before bed
+      - milk and two sugars, please
+      - we haven't had elevenses yet
+      - a peppermint infusion would be nice
+      - is there any Earl Grey left in the caddy
     goals:
       - {role: kettle, state: FILLED, why: tea starts with a kettle of water}
       - {role: kettle, state: HOT, why: boiled on the stove}
@@ -299,6 +353,15 @@ needs:
       - my coffee has gone cold
       - could you warm up what's left from last night
       - the soup needs reheating
+      - my plate of food is lukewarm now
+      - this pizza from last night needs zapping
+      - my mug isn't hot any more
+      - the food has cooled down too much
+      - can you nuke last night's curry
+      - the chips aren't warm any more
+      - my porridge has gone all cold
+      - this stew could do with another few minutes of heat
+      - I let my soup sit too long
     goals:
       - {role: reheatable, pick: first, named: only, state: HOT, why: "what has gone cold, the thing named, made hot"}
 
@@ -310,6 +373,15 @@ needs:
     examples:
       - let's have spaghetti tonight
       - I'm making pasta for dinner
+      - I'm in the mood for a big plate of penne
+      - let's do carbonara tonight
+      - I fancy some lasagne sheets boiled up
+      - how about a bowl of fusilli
+      - I'll make mac and cheese tonight
+      - we're having spag bol tonight
+      - I want some tagliatelle with pesto
+      - I need a big pot of salted water on
+      - I fancy a bowl of ramen
     goals:
       - {role: cooking_pot, pick: first, state: FILLED, why: pasta is boiled in a pot of water}
       - {role: cooking_pot, pick: first, state: HOT, why: the water heated on the stove}
@@ -323,6 +395,15 @@ needs:
       - I'd love something cold to drink
       - get me a chilled glass of water
       - a cool drink would be nice right now
+      - I'd love a frosty lemonade
+      - I need something from the fridge to drink
+      - a glass of something chilled please
+      - I want a cold soda
+      - I want my juice properly chilled
+      - a refreshing glass of ice water would be perfect
+      - nothing beats a cold beer right now
+      - I'm craving a frosty glass of cola
+      - can I get a drink with ice in it
     goals:
       - {role: drinking_vessel, pick: first, state: FILLED, why: a drink needs a filled glass}
       - {role: drinking_vessel, pick: first, state: COLD, why: chilled in the fridge}
@@ -336,6 +417,15 @@ needs:
       - I'm so thirsty
       - could I have a glass of water
       - my mouth is dry, I need a drink
+      - my throat is so dry
+      - I'm absolutely gasping for water
+      - I haven't had anything to drink all day
+      - I'm spitting feathers over here
+      - could I get some H2O
+      - I need to hydrate
+      - my lips are cracking, I need to drink
+      - my throat feels like sandpaper
+      - I'm dying of thirst
     goals:
       - {role: drinking_vessel, pick: first, state: FILLED, why: water in a glass}
 
@@ -350,6 +440,15 @@ needs:
       - I'd like some toast and coffee
       - could you make breakfast
       - I'm starving this morning
+      - I haven't eaten a thing since I got up
+      - I'd like eggs on toast
+      - a fry-up would be lovely this morning
+      - I want a bowl of cereal
+      - what are we eating this morning
+      - I skipped my morning meal
+      - I want a proper full English
+      - I'd love a bacon roll first thing
+      - my stomach is rumbling and it's only eight
     goals:
       - {role: breakfast_food, pick: first, named: prefer, state: COOKED,
          why: "what was asked for cooked, else toast, the simplest breakfast"}
@@ -365,6 +464,15 @@ needs:
       - let's have dinner
       - make me something warm to eat
       - what's for lunch
+      - my stomach is growling
+      - I haven't eaten all day
+      - what are we having tonight
+      - I could eat a horse
+      - let's get something hot on the table
+      - I need a proper meal
+      - is there anything hot to eat tonight
+      - I'm absolutely ravenous right now
+      - I fancy a home-cooked meal tonight
     goals:
       - {role: hot_food, pick: first, state: COOKED, why: "a warm meal, potato first, then egg, then toast"}
       - {role: hot_food, pick: first, into: serving_dish, count: 1, why: served on a plate}
@@ -378,6 +486,14 @@ needs:
       - I fancy a little snack
       - I'm a bit peckish
       - something small to eat between meals
+      - I just want something to munch on
+      - something light to tide me over
+      - a little something to keep me going
+      - a piece of fruit would do me
+      - I could go for a nibble
+      - just a small nibble to keep me going
+      - I want something to graze on
+      - I want something small, not a full meal
     goals:
       - {role: snack_food, pick: first, into: serving_dish, count: 1, why: fruit on a plate}
 
@@ -389,6 +505,14 @@ needs:
     examples:
       - let's have a salad
       - I want something fresh and green for lunch
+      - I want something light with lettuce and tomato
+      - I'm trying to eat more greens
+      - a bowl of leafy greens sounds good
+      - I fancy something crunchy and fresh
+      - I'm on a diet, something light with veg
+      - a plate of crisp leaves would be nice
+      - I want raw veggies in a bowl
+      - something with tomatoes and lettuce please
     goals:
       - {role: salad_part, pick: all, into: salad_bowl, count: 1, why: sliced lettuce and tomato in a bowl}
 
@@ -400,6 +524,14 @@ needs:
     examples:
       - make me a sandwich
       - I want something to take for lunch between two slices of bread
+      - I want a ham and cheese on rye
+      - a chicken mayo on brown would be great
+      - I fancy a toastie
+      - bacon with lettuce and tomato in bread please
+      - I'd like a cheese and pickle sarnie
+      - I fancy a filled roll
+      - a club with lettuce and tomato would be nice
+      - I'd love a sub with everything on it
     goals:
       - {role: sandwich_part, pick: all, into: plate, count: 1, why: "bread, lettuce and tomato slices on a plate"}
 
@@ -414,6 +546,15 @@ needs:
       - we have guests coming in an hour
       - my parents are coming to visit
       - some friends are dropping by later
+      - my sister and her husband arrive at six
+      - the neighbours are popping in for a drink
+      - we're hosting some people tonight
+      - people will be here any minute
+      - my mother-in-law is on her way
+      - my mates are stopping by after work
+      - we've got folks staying the weekend
+      - the relatives descend on us tomorrow
+      - my boss is coming to ours tonight
     goals:
       - {role: room_light, state: "ON", when: ["off"], why: a lit home to welcome people}
       - {role: dishware, state: CLEANED, when: [dirty], why: no dirty dishes on show}
@@ -430,6 +571,15 @@ needs:
       - we're throwing a party tonight
       - it's my birthday, let's celebrate
       - get the place ready for a get-together
+      - we're having a bash on Saturday
+      - the whole gang is coming for drinks tonight
+      - we're seeing in the New Year here
+      - we're having a big do tonight
+      - tonight's the big shindig
+      - we're hosting a barbecue bash
+      - it's a surprise do for my husband
+      - I'm having loads of people round to dance
+      - let's get the drinks cold for tonight's bash
     goals:
       - {role: room_light, state: "ON", why: a party needs light}
       - {role: bottled_drink, state: COLD, why: drinks chilled}
@@ -445,6 +595,14 @@ needs:
       - we've finished eating, please clean up
       - clear away after dinner
       - the meal is over, tidy the kitchen
+      - now that we've eaten the kitchen needs sorting
+      - time to clear up now we're full
+      - the plates from our meal are still on the table
+      - everyone has eaten now
+      - the dirty plates from our meal need sorting
+      - we've polished off the meal
+      - the kitchen needs sorting now we're full
+      - the table is covered in empty plates from the meal
     goals:
       - {role: dishware, state: CLEANED, when: [dirty, in_sink, on_surface], why: the used dishes washed}
       - {role: perishable_food, into: home, when: [on_surface], why: leftovers back in the fridge}
@@ -460,6 +618,14 @@ needs:
       - can you do the dishes
       - the washing up needs doing
       - there are dirty plates everywhere
+      - the sink is piled high with plates
+      - there's a stack of pans to scrub
+      - we've run out of clean mugs
+      - all the bowls are dirty
+      - there's not a clean plate in the house
+      - the pots from last night are still soaking
+      - someone needs to tackle the crockery
+      - the cups are all grubby
     goals:
       - {role: dishware, state: CLEANED, when: [dirty, in_sink, out], why: the dirty dishes washed}
 
@@ -473,6 +639,15 @@ needs:
       - the room is a mess, please tidy up
       - put everything back where it belongs
       - make the place look neat
+      - this place looks like a bomb hit it
+      - there's stuff strewn across the floor
+      - I can't find anything in this chaos
+      - the bedroom is a tip
+      - it looks like a tornado went through here
+      - there are things strewn everywhere
+      - I wish this room were neater
+      - the lounge is a disaster
+      - I keep tripping over things on the floor
     goals:
       - {role: loose_item, into: home, when: [on_floor], why: things on the floor put away}
       - {role: laundry, into: hamper, when: [not_in_hamper], if_present: [hamper], why: clothes into the hamper}
@@ -489,6 +664,14 @@ needs:
       - the counter is covered in stuff
       - my desk is a total mess
       - there's no space left on the kitchen table
+      - I can't work, the desk is buried
+      - the worktop is full of junk
+      - there's clutter covering the counter
+      - the kitchen table is buried under junk
+      - the dining table is piled with things
+      - I've got nowhere to put my plate down
+      - there's no room to chop anything on the counter
+      - the nightstand is overflowing with stuff
     goals:
       - {role: loose_item, into: home, when: [on_surface], why: what lies on the surface put where it belongs}
 
@@ -500,6 +683,14 @@ needs:
     examples:
       - the bed hasn't been made
       - please make my bed
+      - the covers are all over the place
+      - the duvet is in a heap
+      - the sheets are all rumpled
+      - the bed looks like someone slept in it
+      - the pillows are scattered everywhere
+      - I never tidied my bed this morning
+      - straighten my sheets please
+      - the bedding is a tangle
     goals:
       - {role: bed, state: CLEANED, when: [dirty], why: AI2-THOR makes a bed by cleaning it}
 
@@ -515,6 +706,15 @@ needs:
       - my toddler is running around the kitchen
       - make the house safe for the children
       - the baby is crawling everywhere
+      - my little boy is starting to walk
+      - the twins are getting into everything
+      - my granddaughter is staying over
+      - the nipper is into all the cupboards
+      - I'm babysitting my niece tonight
+      - the youngsters are playing in the kitchen
+      - my son is only two and grabs everything
+      - there's a tot running about
+      - my four-year-old is in the kitchen with me
     goals:
       - {role: sharp, into: knife_storage, when: [out], why: knives out of children's reach}
       - {role: child_hazard, named: only, into: out_of_reach, into_named: prefer, state: CLOSED, when: [out],
@@ -532,6 +732,15 @@ needs:
       - I need some privacy
       - the neighbours can see right into the room
       - I'm about to get changed
+      - I don't want anyone looking in
+      - anyone walking past can see me
+      - the people across the street can see everything
+      - I'm about to undress
+      - I feel exposed with the window like this
+      - I'd rather nobody saw in
+      - I want to get dressed without being seen
+      - I feel like I'm on display
+      - the house opposite looks right in
     goals:
       - {role: window_cover, state: CLOSED, why: the blinds drawn}
 
@@ -546,6 +755,15 @@ needs:
       - I'm heading out now, see you later
       - we're leaving for work
       - I'll be out all day
+      - I'm popping to the shops
+      - I'm off out, back in a bit
+      - I've got my coat on, ready to go
+      - I'm nipping out for an hour
+      - I'm out the door in five minutes
+      - I'm dashing out the door
+      - I have to catch the bus
+      - I'm off to my mum's for the afternoon
+      - nobody will be home this afternoon
     goals:
       - {role: room_light, state: "OFF", why: no lights on in an empty home}
       - {role: lamp, state: "OFF", when: ["on"], why: lamps off too}
@@ -566,6 +784,15 @@ needs:
       - we're off on holiday tomorrow
       - I'll be away for two weeks
       - we're going on a trip
+      - we fly out first thing tomorrow
+      - we're off to Spain for a fortnight
+      - the suitcases are packed
+      - we'll be gone for ten days
+      - we leave for the beach on Monday
+      - I'm spending a month abroad
+      - the house will be empty all week
+      - we're heading to the airport
+      - our cruise leaves on Saturday
     goals:
       - {role: room_light, state: "OFF", why: no lights while away}
       - {role: lamp, state: "OFF", why: lamps off}
@@ -586,6 +813,15 @@ needs:
       - we should save some energy
       - the electricity bill is too high
       - stop wasting power
+      - we need to cut our bills
+      - all these things are on with no one using them
+      - the meter is spinning like mad
+      - why is every light blazing
+      - I want to be more eco-friendly
+      - let's not run things we're not using
+      - our utility costs are through the roof
+      - I want to lower our consumption
+      - it's a waste leaving all this on
     goals:
       - {role: room_light, state: "OFF", when: ["on"], why: lights off}
       - {role: lamp, state: "OFF", when: ["on"], why: lamps off}
@@ -603,6 +839,14 @@ needs:
       - I'd like to take a bath
       - run me a nice hot bath
       - time for a long soak in the tub
+      - I want a long soak
+      - I'd love to sink into some hot water
+      - I fancy a soak with some bubbles
+      - my muscles ache, I want a good soak
+      - I want to lie back in hot bubbly water
+      - I'm going to lie in the tub for a while
+      - a hot soak would be bliss
+      - I want to soak my aching feet in the tub
     goals:
       - {role: faucet, state: "ON", if_present: [bathtub], why: the tap running into the tub}
       - {role: room_light, state: "ON", when: ["off"], why: the bathroom light on}
@@ -615,6 +859,14 @@ needs:
     examples:
       - I'm going to jump in the shower
       - I need a shower
+      - I need to freshen up
+      - I'm all sweaty after my run
+      - I'm going to hop in for a quick rinse
+      - I feel grimy and need a wash
+      - I need to wash my hair
+      - I'm heading for a quick wash before work
+      - I really need to get clean
+      - I need a rinse before work
     goals:
       - {role: shower_head, state: "ON", why: the shower running}
       - {role: shower_screen, pick: first, state: CLOSED, why: the curtain or door closed so water stays in}
@@ -628,6 +880,14 @@ needs:
     examples:
       - I need to brush my teeth
       - let me clean my teeth before bed
+      - my breath is really bad
+      - I've got something stuck in my teeth
+      - I want to scrub my teeth
+      - my mouth feels gross
+      - I just ate garlic, I need fresh breath
+      - time to do my teeth
+      - I want minty fresh breath
+      - my gums need attention
     goals:
       - {role: faucet, state: "ON", why: water at the sink}
       - {role: room_light, state: "ON", when: ["off"], why: light to see by}
@@ -641,6 +901,14 @@ needs:
     examples:
       - I need to wash my hands
       - my hands are filthy
+      - my fingers are all greasy
+      - I've just been in the garden, my hands are mucky
+      - I've been handling raw chicken
+      - my palms are covered in paint
+      - I need to get this dirt off my hands
+      - I've got flour all over my fingers
+      - I just changed a nappy
+      - I've just come out of the bathroom
     goals:
       - {role: faucet, state: "ON", why: running water at the sink}
       - {role: hand_towel, into: hand_towel_holder, why: a hand towel on its holder to dry with}
@@ -653,6 +921,14 @@ needs:
     examples:
       - we're out of toilet paper
       - there's no loo roll left
+      - the roll in the bathroom is empty
+      - there's nothing on the holder
+      - we've used the last roll
+      - there's no bog roll
+      - the holder in the loo is bare
+      - someone used the last sheet
+      - I need a fresh roll in the bathroom
+      - we're all out of TP
     goals:
       - {role: toilet_paper, into: toilet_paper_holder, count: 1, why: a roll on the holder}
 
@@ -666,6 +942,15 @@ needs:
       - I want to watch some TV
       - my favourite show is about to start
       - let's catch the game on telly
+      - my programme is on in five minutes
+      - the match kicks off soon
+      - I want to catch the evening news
+      - let's see what's on the box
+      - I want to binge my series
+      - the final is on tonight
+      - I want to flick through the channels
+      - Corrie is on at eight
+      - I want to catch up on my shows
     goals:
       - {role: television, state: "ON", why: the television on}
 
@@ -680,6 +965,15 @@ needs:
       - I have to get some work done
       - time to study for my exam
       - I need to finish my homework
+      - I've got a report due tomorrow
+      - I need to knuckle down
+      - my boss wants this by five
+      - I need to log on for a call
+      - I'm cramming for finals
+      - I have a presentation to prepare
+      - I've got a ton of admin to get through
+      - I need to catch up on my inbox
+      - I have coursework due
     goals:
       - {role: computer, pick: first, state: "ON", why: the computer on}
       - {role: laptop, into: work_place, into_named: only,
@@ -694,6 +988,14 @@ needs:
       - I have a terrible headache
       - my head is killing me
       - I think a migraine is coming on
+      - my temples are throbbing
+      - the light is making my head throb
+      - there's a pounding behind my eyes
+      - I feel one of my heads coming on
+      - my skull feels like it's splitting
+      - I've got a thumping head
+      - my head won't stop pounding
+      - I need a dark room for my head
     goals:
       - {role: room_light, state: "OFF", why: bright light hurts}
       - {role: lamp, state: "OFF", when: ["on"], why: lamps off}
@@ -709,6 +1011,15 @@ needs:
       - brr, it's freezing in here
       - I'm cold
       - I can't stop shivering
+      - my fingers are numb
+      - it's nippy in here
+      - I'm frozen to the bone
+      - I can't feel my toes
+      - it's bitter in this room
+      - I've got goosebumps all over
+      - I'm chilled right through
+      - there's a draught and I'm perishing
+      - I need warming up
     goals:
       - {role: coffee_maker, state: "ON", holds: hot_drink_vessel, why: a hot drink warms you up}
       - {role: hot_drink_vessel, pick: first, state: FILLED, unless_present: [coffee_maker],
@@ -726,6 +1037,15 @@ needs:
       - it's way too hot in here
       - I'm sweating, it's sweltering
       - I need to cool down
+      - I'm melting in here
+      - it's like an oven in here
+      - I'm dripping with sweat
+      - this room is baking
+      - I'm burning up in this heat
+      - the air in here is so close
+      - it's scorching in this room today
+      - I'm overheated and sticky
+      - I'm so warm I can't think
     goals:
       - {role: drinking_vessel, pick: first, state: FILLED, why: a drink}
       - {role: drinking_vessel, pick: first, state: COLD, why: a cold one}
@@ -741,6 +1061,14 @@ needs:
       - the laundry needs doing
       - could you wash my dirty clothes
       - time to do a load of washing
+      - I've got nothing clean to wear
+      - the hamper is overflowing
+      - my work shirts all need a wash
+      - there's a pile of dirty socks
+      - my gym kit is filthy
+      - I'm out of clean underwear
+      - the towels need washing
+      - I need to get a load on
     goals:
       - {role: laundry, state: CLEANED, why: the cloth washed}
 
@@ -754,6 +1082,14 @@ needs:
       - the bin is overflowing
       - can you take the trash out
       - the garbage smells
+      - the bin is stinking the kitchen out
+      - there's no room left in the bin
+      - the rubbish is piling up
+      - it's bin day tomorrow
+      - the garbage is about to overflow
+      - the kitchen waste needs to go out
+      - I can't fit any more in the trash
+      - the kitchen bin is crammed
     goals:
       - {role: garbage_can, state: EMPTY, why: an emptied bin}
 
@@ -766,6 +1102,14 @@ needs:
     examples:
       - the plants look thirsty
       - please water my house plants
+      - the ferns are drooping
+      - my basil is looking sad
+      - the soil in the pots is bone dry
+      - the leaves are going crispy
+      - nobody has watered the greenery in days
+      - the orchid looks dried out
+      - my succulents need a drink
+      - the houseplants are flopping
     goals:
       - {role: houseplant, state: FILLED, why: the plant watered}
 
@@ -778,6 +1122,14 @@ needs:
       - good morning, I just woke up
       - time to get up and start the day
       - rise and shine
+      - I'm up, time to face the day
+      - the alarm just went off
+      - I've just rolled out of bed
+      - it's seven, time to get moving
+      - another day, let's get going
+      - I'm awake at last
+      - I need to get up now
+      - I've only just opened my eyes
     goals:
       - {role: window_cover, state: OPENED, why: let the daylight in}
       - {role: coffee_maker, state: "ON", holds: hot_drink_vessel, why: a morning coffee}
@@ -791,6 +1143,14 @@ needs:
     examples:
       - the dog looks thirsty
       - the cat needs some water
+      - the puppy's bowl is empty
+      - the dog keeps licking his dish
+      - the kitten has nothing to drink
+      - Rover's bowl is bone dry
+      - the dog's tongue is hanging out after his walk
+      - the cat's been meowing at her empty dish
+      - our pup needs a drink
+      - the rabbit's water has run out
     goals:
       - {role: pet_bowl, state: FILLED, why: a bowl of water for the pet}
 
@@ -804,6 +1164,15 @@ needs:
       - I'm sick and staying in bed
       - I think I'm coming down with the flu
       - I feel under the weather
+      - I'm laid up with a bug
+      - I feel too awful to get out of bed
+      - my daughter is off school with a temperature
+      - I've been throwing up all night
+      - I'm bedridden with flu
+      - I ache all over and feel feverish
+      - my husband is poorly in bed
+      - I've got a chest infection
+      - I'm not well enough to get up
     goals:
       - {role: drinking_vessel, pick: first, state: FILLED, why: water to stay hydrated}
       - {role: tissues, into: bedside, count: 1, why: tissues within reach of the bed}
@@ -818,6 +1187,14 @@ needs:
       - my nose won't stop running
       - I keep sneezing
       - I've caught a cold
+      - my nose is streaming
+      - I can't stop sniffing
+      - the pollen is getting to me
+      - I'm all bunged up
+      - my nose is dripping
+      - I keep having to blow
+      - I need a hanky
+      - my nose is raw from blowing
     goals:
       - {role: tissues, state: PICKED, why: tissues brought to hand}
 
@@ -830,6 +1207,14 @@ needs:
     examples:
       - I'm soaking wet, pass me something to dry with
       - I'm just getting out of the shower
+      - I'm dripping all over the bathroom floor
+      - I've just come in from the pool
+      - I've just finished in the bath
+      - I'm drenched from the rain
+      - I'm wet through to the skin
+      - I've just washed my hair and it's dripping
+      - I'm sopping after my swim
+      - I need something to wrap up in after the bath
     goals:
       - {role: towel, pick: first, state: PICKED, why: a towel handed over to dry with}
 
@@ -843,6 +1228,14 @@ needs:
       - let's get some sunshine in here
       - such a sunny day, I want the sunshine in here
       - it's a lovely bright day, open up
+      - the room is dreary when it's lovely outside
+      - I want to see the sky
+      - it's a beautiful day, I want it bright in here
+      - it's such a shame to keep the sun out
+      - I want the morning sun to come in
+      - the blinds are making it dreary
+      - I want some brightness from outside
+      - I want to let the lovely weather in
     goals:
       - {role: window_cover, state: OPENED, when: [closed], why: open blinds let the daylight in}
 
@@ -855,6 +1248,14 @@ needs:
     examples:
       - I'd like to sit with a candle burning
       - let's have the candles going tonight
+      - I want a soft flame glowing
+      - some warm flame light would be lovely
+      - I want that glow of a wick burning
+      - let's have a flame going tonight
+      - I want the room lit by candles
+      - a tealight would be nice
+      - I love the glow of a real flame
+      - let's get a wick lit
     goals:
       - {role: candle, into: candle_place, when: [on_floor], why: "a candle is lit on a table or shelf, never the floor"}
       - {role: candle, state: "ON", why: the candle lit}
@@ -869,6 +1270,14 @@ needs:
     examples:
       - I want the place to smell lovely for tonight
       - can we make it smell nicer in here
+      - it smells like cooking in here
+      - the room smells a bit off
+      - I want the flat to smell fresh
+      - there's a funny odour in here
+      - the place smells like wet dog
+      - can we freshen the air
+      - I'd like the lounge to smell of vanilla
+      - this room needs a nice scent
     goals:
       - {role: candle, into: candle_place, when: [on_floor], why: "a candle is lit on a table or shelf, never the floor"}
       - {role: candle, state: "ON", why: a burning scented candle freshens the air}
@@ -882,6 +1291,15 @@ needs:
     examples:
       - the electricity has gone off
       - there's a thunderstorm and the lights might go
+      - all the lights just went out
+      - the whole street's gone dark
+      - we've lost all the electricity
+      - the fuse has blown
+      - nothing works, the mains is down
+      - there's no electric in the house
+      - everything just went off at once
+      - the lights keep cutting out
+      - the storm knocked the electric out
     goals:
       - {role: candle, state: "ON", why: a candle gives light when the power fails}
 
@@ -894,6 +1312,14 @@ needs:
     examples:
       - has anyone seen my glasses
       - I've lost my keys again
+      - my phone has vanished
+      - I've no idea where I left my wallet
+      - I've mislaid my specs
+      - has anyone got my keys
+      - I need my watch but it's gone
+      - I had my bank card a minute ago
+      - I've been hunting for my keys for ages
+      - my remote has gone missing again
     goals:
       - {role: portable, named: only, state: PICKED, why: "the thing named, found and handed over"}
 
@@ -906,6 +1332,15 @@ needs:
     examples:
       - time for some exercise
       - I want to do some weights
+      - I need to get my steps in
+      - I want to do some reps
+      - time to burn some calories
+      - I'm doing a home fitness session
+      - I want to tone up a bit
+      - let's pump some iron
+      - I need to get my heart rate up
+      - I want to shoot a few baskets
+      - I want to practise my swing
     goals:
       - {role: exercise_gear, pick: first, named: prefer, state: PICKED, why: "the gear for it, weights first"}
 
@@ -918,6 +1353,14 @@ needs:
     examples:
       - I've knocked my drink over
       - there's juice everywhere
+      - I've knocked a full glass over
+      - there's milk dripping off the table
+      - the gravy's gone everywhere
+      - my wine went flying
+      - I've made a wet mess on the floor
+      - there's a sticky patch on the floor
+      - the juice is all down the cupboard
+      - someone tipped their drink over
     goals:
       - {role: wipe, pick: first, state: PICKED, why: "something to wipe it with, paper towel first"}
 
@@ -930,6 +1373,14 @@ needs:
     examples:
       - I need to write something down
       - let me make a list
+      - I need to scribble a phone number
+      - I have to sign a cheque
+      - I want to leave a message for my flatmate
+      - I must fill out this form
+      - I need something to write with
+      - let me scrawl this down before I forget
+      - I want to write a greetings card
+      - I need to take down an address
     goals:
       - {role: writing_tool, pick: first, named: prefer, state: PICKED, why: "a pen to write with"}
 
@@ -942,6 +1393,14 @@ needs:
     examples:
       - my back is aching
       - I need something to support my back
+      - my lower back is sore from sitting
+      - I've pulled something in my spine
+      - this chair is killing my lumbar
+      - I've got lumbago from this chair
+      - I need more support behind me
+      - I've twinged something in my lower spine
+      - sitting here is hurting my lower spine
+      - my spine aches on this sofa
     goals:
       - {role: cushion, into: seat, into_named: only, count: 1, why: "a cushion on the seat they name"}
 
@@ -954,6 +1413,15 @@ needs:
       - I just want to relax
       - it's been a long day, I need to unwind
       - make it nice and cosy in here
+      - I just want to kick back
+      - I need some me time
+      - I want to chill on the sofa
+      - I've had a stressful week
+      - let's make it snug in here
+      - I want soft lighting for the evening
+      - I'm frazzled and need to switch off
+      - I want to loaf around tonight
+      - time to veg out
     goals:
       - {role: lamp, pick: first, state: "ON", why: soft light from a lamp}
       - {role: room_light, state: "OFF", if_present: [lamp], why: the bright ceiling light off}
@@ -967,6 +1435,14 @@ needs:
       - it's our anniversary, let's have a romantic dinner
       - set the mood for date night
       - a candlelit dinner for two
+      - I'm cooking for my girlfriend tonight
+      - my wife and I are having a special meal
+      - I want to impress my date
+      - it's our tenth wedding anniversary
+      - I'm planning a surprise meal for my partner
+      - just the two of us tonight
+      - I want an intimate meal for two
+      - I'm popping the question tonight
     goals:
       - {role: candle, state: "ON", why: candlelight}
       - {role: room_light, state: "OFF", if_present: [candle], why: the bright light off}
@@ -983,6 +1459,14 @@ needs:
     examples:
       - please lay the table
       - dinner is almost ready, get the table set
+      - we're about to sit down to eat
+      - the food is on its way to the table
+      - everyone's coming to the table
+      - the roast is nearly done
+      - we need places laid for the meal
+      - we'll be eating in five minutes
+      - we need plates out before we eat
+      - the family is sitting down to eat
     goals:
       - {role: table_setting, into: table, count: 1, why: "a plate on the table to eat off"}
       - {role: table_setting, into: counter, count: 1, unless_present: [table], why: "no table: on the counter"}
@@ -997,6 +1481,14 @@ needs:
       - I just got back from the supermarket
       - can you unpack the shopping
       - the groceries need putting away
+      - I've just done the big shop
+      - the bags from the store are on the floor
+      - I've just come back from the market
+      - the food delivery has arrived
+      - there's shopping all over the kitchen
+      - I picked up a few bits at the shops
+      - the online order just came
+      - the weekly shop needs sorting
     goals:
       - {role: perishable_food, into: home, when: [on_surface], why: fresh food into the fridge}
 
@@ -1010,6 +1502,14 @@ needs:
     examples:
       - the milk will spoil if it stays out
       - that fruit is going to rot on the counter
+      - the bread will go stale out here
+      - those tomatoes won't last on the side
+      - the eggs have been out all morning
+      - that lettuce is going limp on the counter
+      - the apples are getting bruised and soft
+      - the fish will turn if it's left on the side
+      - this food won't keep out of the fridge
+      - the potatoes are sprouting
     goals:
       - {role: perishable_food, named: prefer, into: food_storage, when: [not_in_fridge],
          why: "food that would spoil into the fridge, the food named if any"}
@@ -1023,6 +1523,14 @@ needs:
     examples:
       - it's so dark in here I can't see a thing
       - I need some light
+      - I can barely make anything out
+      - it's like a cave in here
+      - I can't see what I'm doing
+      - I keep bumping into things
+      - I can hardly make my way around in here
+      - the room has gone all murky
+      - I need to see where I'm going
+      - now the sun's down I can't see much
     goals:
       - {role: any_light, pick: first, state: "ON", when: ["off"],
          why: "a light that is off switched on: the room light first, else a lamp"}
@@ -1035,6 +1543,14 @@ needs:
     examples:
       - the sun is right in my eyes
       - it's far too bright in here
+      - the sun is dazzling me
+      - the sun is making the screen unreadable
+      - the light is hurting my eyes
+      - I'm squinting in here
+      - the afternoon sun is blazing in
+      - the desk lamp is far too harsh
+      - it's harsh and glaring in here
+      - there's a horrible reflection on the screen
     goals:
       - {role: window_cover, state: CLOSED, unless_named: [lamp], why: the blinds drawn}
       - {role: lamp, named: prefer, state: "OFF", when: ["on"], why: "lamps off, the one named if any"}
@@ -1049,6 +1565,15 @@ needs:
       - it's way too noisy in here
       - the baby is sleeping, keep it down
       - I need some peace and quiet
+      - I can't hear myself think
+      - the television is blaring
+      - I'm trying to concentrate
+      - that racket is driving me mad
+      - keep the volume right down
+      - I'm on an important phone call
+      - can we have some silence
+      - the newborn has only just dropped off
+      - it's deafening in here
     goals:
       - {role: television, state: "OFF", when: ["on"], why: the television is the noise}
       - {role: computer, state: "OFF", when: ["on"], why: so is a computer}
@@ -1062,6 +1587,15 @@ needs:
     examples:
       - I'm worried about burglars
       - put my valuables somewhere safe
+      - there's been a spate of break-ins nearby
+      - a stranger will be in the house today
+      - I don't want my rings left lying around
+      - I'd hate for my watch to go missing
+      - we've got a cleaner coming in
+      - my grandmother's necklace is precious
+      - there are workers in the house all week
+      - I want my passport locked away
+      - I don't want anything valuable on show
     goals:
       - {role: valuables, named: prefer, into: safe, state: CLOSED, when: [not_in_safe],
          why: "valuables shut in the safe, the ones named if any"}
