@@ -50,6 +50,10 @@ COMMANDS: list[tuple[str, list[str], str]] = [
     ('python -c "import openai" (paid only with --llm openai:...)', [PYTHON, "-c", "import openai"], ""),
 ]
 
+#: The offline reasoner's language models (spaCy's English pipeline and MiniLM), loaded as the demo loads them.
+MODELS = "from scaleplan.reasoner import embeddings, parse; parse.load(); embeddings.embed(('warm up',))"
+MODELS_LABEL = "loading the reasoner's language models (spaCy + MiniLM), in a fresh process"
+
 
 def environment() -> dict[str, str]:
     env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
@@ -85,13 +89,20 @@ def main() -> None:
           f"{os.getloadavg()[0]:.2f} at the start\n")
     print("| command | median wall s | fastest | slowest | median CPU s | target |")
     print("|---|---|---|---|---|---|")
-    for label, command, target in COMMANDS:
+    medians: dict[str, tuple[float, float]] = {}
+    for label, command, target in [*COMMANDS, (MODELS_LABEL, [PYTHON, "-c", MODELS], "")]:
         run_once(command, env)
         runs = [run_once(command, env) for _ in range(args.repeat)]
         walls = [w for w, _, _ in runs]
         cpus = [c for _, c, _ in runs]
-        print(f"| `{label}` | {seconds(statistics.median(walls))} | {seconds(min(walls))} | "
+        medians[label] = (statistics.median(walls), statistics.median(cpus))
+        shown = label if label == MODELS_LABEL else f"`{label}`"
+        print(f"| {shown} | {seconds(statistics.median(walls))} | {seconds(min(walls))} | "
               f"{seconds(max(walls))} | {seconds(statistics.median(cpus))} | {target} |", flush=True)
+    demo, models = medians["scaleplan plan DEMO --execute (the demo)"], medians[MODELS_LABEL]
+    share = models[0] / demo[0] if demo[0] else 0.0
+    note = (f"\nthe models' load alone takes {share:.0%} of the demo's median wall time (it also imports much of"
+            " what the demo needs, so the two do not subtract); the pipeline alone is the second in-process call")
     run_once([PYTHON, "-c", IN_PROCESS], env)
     pairs = [run_once([PYTHON, "-c", IN_PROCESS], env)[2].split() for _ in range(args.repeat)]
     for index, label in enumerate(("first scaleplan.plan() in a process (imports the pipeline)",
@@ -102,6 +113,7 @@ def main() -> None:
     served = serve_times(env, args.repeat)
     print(f"| POST /plan to a warm `scaleplan serve` (--execute) | {seconds(statistics.median(served))} | "
           f"{seconds(min(served))} | {seconds(max(served))} | | |")
+    print(note)
     print(f"\nload average {os.getloadavg()[0]:.2f} at the end")
 
 
