@@ -5,7 +5,7 @@
 Each case runs ``scaleplan ...`` in a subprocess (the misbehaving model servers run here, on
 127.0.0.1) and is put in one bin:
 
-- **clear**: a documented exit code (0, 2, 3, 4, 5), at most a few short lines on stderr, no
+- **clear**: a documented exit code (0, 2, 3, 4, 5, 6), at most a few short lines on stderr, no
   traceback, and the case's own check passed (escaped markup printed as text, no key on disk, ...);
 - **traceback**: a Python traceback, or an undocumented exit code (1, a signal);
 - **hang**: still running after ``--limit-s`` seconds (then killed);
@@ -42,7 +42,7 @@ from test_hardening import _overwrite_pages  # noqa: E402
 from test_hardening import _robots as _robots_yaml  # noqa: E402
 from test_hardening import _task as _task_line  # noqa: E402
 
-DOCUMENTED = frozenset({0, 2, 3, 4, 5})
+DOCUMENTED = frozenset({0, 2, 3, 4, 5, 6})
 LIGHT_TASKS = ROOT / "tests" / "fixtures" / "bench" / "light-tasks.jsonl"
 KEY = "sk-fuzz-SECRET-4242"
 MAX_STDERR_CHARS = 1200
