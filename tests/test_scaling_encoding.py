@@ -103,3 +103,18 @@ def test_interchangeable_robots_are_planned_once_and_every_member_gets_a_valid_p
     for robots, plan in found.plans:
         assert {x for a in plan for x in a.args if x.startswith("robot")} == {robots[0]}  # renamed throughout
         assert validate_plan(DOMAIN, hp.problem, plan).valid
+
+
+def test_a_pair_plan_renamed_onto_another_pair_keeps_joint_lifts_valid() -> None:
+    # names whose order differs from the team's (robot10 sorts before robot2): joint-lift facts name pairs in
+    # name order, and a plan found for one pair of weak robots is renamed onto the others of the same class
+    weak = WEAK_PAIR[0]
+    team = tuple(Robot(name, weak.skills, weak.mass_capacity) for name in ("robot2", "robot10", "robot3"))
+    hp, terminal = _task(team, "PutObject(Pot, StoveBurner)")
+    filtered = filter_problem(DOMAIN, hp.problem, terminal, hp.problem.goal)
+    subtask = Subtask("s1", "pot on the burner", tuple(terminal), hp.problem.goal)
+    found = plan_options(filtered, hp, team, subtask, filtered.problem.init, planner="builtin", timeout=30)
+    assert len(found.plans) == 3  # every pair
+    for robots, plan in found.plans:
+        assert any(a.name == "pickupobject-together" for a in plan), robots
+        assert validate_plan(DOMAIN, hp.problem, plan).valid, (robots, plan)

@@ -134,7 +134,9 @@ def _renamed(plan: tuple[GroundAction, ...], names: dict[str, str]) -> tuple[Gro
 def plan_options(filtered: FilteredProblem, hp: HouseholdProblem, team: Team, subtask: Subtask, state: State, *,
                  planner: str, timeout: float, solver: SubtaskSolver | None = None) -> SubtaskOptions:
     """Plans for the subtask by each robot alone, else by each pair of robots, else the whole team."""
-    robots = tuple(hp.pddl_names[r.name] for r in team)
+    # robots in name order, the order joint-lift facts name a pair in ((lifts-together r1 r2 c) with r1 < r2), so
+    # a pair's plan renamed onto another pair of the same classes keeps its joint actions valid (robot2/robot10)
+    robots = tuple(sorted(hp.pddl_names[r.name] for r in team))
     solver = solver or SubtaskSolver(filtered.domain, filtered.problem, robots, planner=planner, timeout=timeout)
     classes = robot_classes(hp, team, state)
     found: list[tuple[tuple[str, ...], tuple[GroundAction, ...]]] = []
