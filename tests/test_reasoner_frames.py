@@ -74,10 +74,18 @@ def test_informal_words_are_ordinary_words() -> None:
     assert normalise("cn u shut the lappy pls") == "can you shut the laptop please"
 
 
-def test_vocabulary_refuses_yaml_booleans(tmp_path: object) -> None:
+def test_vocabulary_refuses_yaml_booleans() -> None:
     vocab = vocabulary()
     assert "on" in vocab.goal_prepositions and "off" in vocab.source_prepositions
     assert "true" not in vocab.goal_prepositions
+    from importlib import resources
+
+    from scaleplan.reasoner.frames import load_frame_words
+
+    text = resources.files("scaleplan.reasoner").joinpath("data/frames.yaml").read_text("utf-8")
+    assert '"on"' in text
+    with pytest.raises(ValueError, match="boolean"):
+        load_frame_words(text.replace('"on"', "on", 1))
 
 
 def test_partial_understanding_is_reported() -> None:
@@ -89,10 +97,8 @@ def test_partial_understanding_is_reported() -> None:
 
 
 def test_ambiguous_word_gives_a_question() -> None:
-    result = interpret("Turn on the lamp", scene(B), similarity=StringSimilarity())
-    lamps = {o.object_type for o in scene(B).objects} & {"DeskLamp", "FloorLamp"}
-    if len(lamps) < 2:
-        pytest.skip("the built-in bedroom has one kind of lamp")
+    # a type list with both kinds of lamp (the built-in bedroom has only a desk lamp)
+    result = interpret("Turn on the lamp", ("DeskLamp", "FloorLamp", "Bed"), similarity=StringSimilarity())
     assert any(q.startswith("Which lamp") for q in result.questions)
 
 

@@ -73,7 +73,12 @@ class Vocabulary:
 @cache
 def vocabulary() -> Vocabulary:
     """The frame builder's word lists (``reasoner/data/frames.yaml``), loaded once."""
-    raw = yaml.safe_load(resources.files("scaleplan.reasoner").joinpath("data/frames.yaml").read_text("utf-8"))
+    return load_frame_words(resources.files("scaleplan.reasoner").joinpath("data/frames.yaml").read_text("utf-8"))
+
+
+def load_frame_words(text: str) -> Vocabulary:
+    """Parse and check ``frames.yaml``'s text; a YAML boolean where a word belongs is a ValueError."""
+    raw = yaml.safe_load(text)
     sets = {k: frozenset(str(w).lower() for w in v) for k, v in raw.items() if isinstance(v, list)}
     for name in ("informal", "action_nouns", "verb_synonyms"):
         if any(isinstance(v, bool) or isinstance(k, bool) for k, v in raw[name].items()):
@@ -538,6 +543,7 @@ VERB_STRING_THRESHOLD = 0.8
 VERB_EMBEDDING_THRESHOLD = 0.68
 
 
+@cache
 def verb_similarity() -> Callable[[str], str | None]:
     """Unknown verb -> the nearest verb the vocabulary knows: misspellings by string similarity,
     other words by embedding similarity (when the embedding model is installed)."""

@@ -32,7 +32,7 @@ from scaleplan.reasoner.discourse import (
 )
 from scaleplan.reasoner.frames import Frame, read_frames
 from scaleplan.reasoner.frames import verb_similarity as _verb_similarity
-from scaleplan.reasoner.goal_actions import actions_for_goals
+from scaleplan.reasoner.goal_actions import actions_for_goals, present_types
 from scaleplan.reasoner.lexicon import (
     DESTINATION_WORDS,
     NEAR_WORDS,
@@ -92,15 +92,6 @@ def _parents(scene_types: Sequence[str] | Scene) -> dict[str, str]:
     return parents
 
 
-def _pieces_of(types: Sequence[str]) -> tuple[str, ...]:
-    extra = []
-    for name in types:
-        info = known_type(name)
-        if info is not None and info.sliced_type is not None:
-            extra.append(info.sliced_type)
-    return tuple(extra)
-
-
 def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
               similarity: Similarity | None = None) -> Interpretation:
     """Read an instruction against a scene's object types. Never raises on any text.
@@ -111,8 +102,8 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
     """
     text = instruction if isinstance(instruction, str) else str(instruction)
     types, counts = _scene_parts(scene_types)
-    present = frozenset(types) | frozenset(_pieces_of(types))
-    index = NounIndex(types, _pieces_of(types))
+    present = present_types(types)
+    index = NounIndex(types, present - frozenset(types))
     reader = ObjectReader(index, counts, similarity or default_similarity(), types)
     tokens = tokenize(text)
     notes: list[str] = []
