@@ -30,7 +30,7 @@ ROWS = [
     (K, "cn u put the apple in the fridge pls", ["Fridge<Apple"]),
     # negation: a constraint, or a state to keep
     (K, "Don't open the fridge but put the apple on the counter", ["CounterTop<Apple"]),
-    (K, "Put the tomato in the fridge but don't shut the door", ["Fridge<Tomato", "Fridge=OPENED"]),
+    (K, "Put the tomato in the fridge but don't shut the door", ["Fridge<Tomato=OPENED"]),
     (K, "Make sure the tap is not running", ["Faucet=OFF"]),
     # conditions and order
     (K, "After washing the mug, put it in the cabinet", ["Mug=CLEANED", "Cabinet<Mug"]),

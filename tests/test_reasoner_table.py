@@ -137,7 +137,7 @@ TABLE: list[tuple[str, str, list[str], list[str]]] = [
     (W, "Turn on the tap", ["Faucet=ON"], ["SwitchOn(Faucet)"]),
     (B, "switch the desk lamp on", ["DeskLamp=ON"], ["SwitchOn(DeskLamp)"]),
     # open, close, break, fill, empty, pick up
-    (K, "Open the microwave and put the potato inside", ["Microwave=OPENED", "Microwave<Potato"],
+    (K, "Open the microwave and put the potato inside", ["Microwave<Potato=OPENED"],
      ["OpenObject(Microwave)", "PutObject(Potato, Microwave)"]),
     (K, "Close the fridge door", ["Fridge=CLOSED"], ["CloseObject(Fridge)"]),
     (K, "shut the drawer", ["Drawer=CLOSED"], ["CloseObject(Drawer)"]),
@@ -189,7 +189,7 @@ TABLE: list[tuple[str, str, list[str], list[str]]] = [
      ["Apple=SLICED", "Fridge<AppleSliced", "LightSwitch=OFF"],
      ["SliceObject(Apple)", "PutObject(AppleSliced, Fridge)", "SwitchOff(LightSwitch)"]),
     # opened, then closed: only the last state asked of the fridge is a goal
-    (K, "first open the fridge, then put the egg in it and close it", ["Fridge<Egg", "Fridge=CLOSED"],
+    (K, "first open the fridge, then put the egg in it and close it", ["Fridge<Egg=CLOSED"],
      ["OpenObject(Fridge)", "PutObject(Egg, Fridge)", "CloseObject(Fridge)"]),
     (K, "Put the apple in the fridge. Do the same with the tomato", ["Fridge<Apple", "Fridge<Tomato"],
      ["PutObject(Apple, Fridge)", "PutObject(Tomato, Fridge)"]),
@@ -236,7 +236,7 @@ TABLE: list[tuple[str, str, list[str], list[str]]] = [
     (K, "Get the egg out of the fridge and crack it", ["Egg=BROKEN"], ["BreakObject(Egg)"]),
     (K, "Wash the pan, then set it on the burner", ["Pan=CLEANED", "StoveBurner<Pan"],
      ["CleanObject(Pan)", "PutObject(Pan, StoveBurner)"]),
-    (K, "Move every utensil to the drawer and close it", ["Drawer<Fork,Knife,Spoon", "Drawer=CLOSED"],
+    (K, "Move every utensil to the drawer and close it", ["Drawer<Fork,Knife,Spoon=CLOSED"],
      ["PutObject(Fork, Drawer)", "PutObject(Knife, Drawer)", "PutObject(Spoon, Drawer)", "CloseObject(Drawer)"]),
     (K, "Cook the potato slices in the pan", ["PotatoSliced=COOKED"],
      ["PutObject(PotatoSliced, Pan)", "PutObject(Pan, StoveBurner)", "SwitchOn(StoveKnob)"]),

@@ -77,6 +77,7 @@ class RawClause:
     link: Link
     parallel_marked: bool = False  # "... at the same time" inside the clause
     source: str = ""  # the words as written (for matching household knowledge)
+    described: bool = False  # a statement of how things are ("my phone's switched off"), not a request
 
 
 def tokenize(text: str) -> tuple[str, ...]:

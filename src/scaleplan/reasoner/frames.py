@@ -38,8 +38,10 @@ import yaml
 
 from scaleplan.reasoner.clauses import Link, tokenize, verb_lemma
 from scaleplan.reasoner.lexicon import PHRASAL, PHRASAL_ONLY, STATE_WORDS, VERBS, Intent
+from scaleplan.reasoner.mentions import PART_WORDS
 from scaleplan.reasoner.nouns import object_phrases, object_words
 from scaleplan.reasoner.parse import parse_sentences
+from scaleplan.reasoner.spelling import spelled
 
 #: Dependency labels a predicate can have in an instruction.
 _CLAUSAL = frozenset({"ROOT", "conj", "dep", "advcl", "xcomp", "ccomp", "pcomp", "parataxis"})
@@ -68,6 +70,7 @@ class Vocabulary:
     parallel: frozenset[str]
     marks_first: frozenset[str]
     marks_later: frozenset[str]
+    placing_and_closing: frozenset[str]
 
 
 @cache
@@ -106,6 +109,8 @@ class Frame:
     ambiguous: tuple[str, str, str] | None = None
     condition: tuple[str, ...] = ()  # a state asked for before this request ("once the TV is on, ...")
     source: str = ""  # the request's words as written
+    described: bool = False  # says how things are ("the mug's been sat in the sink all day"), asks nothing
+    then: tuple[str, ...] = ()  # a request the verb brings with it ("lock it away in the safe": close the safe)
 
 
 def known_verb(word: str) -> bool:
@@ -155,14 +160,34 @@ def _is_predicate(token: Any, sentence: Sequence[Any]) -> bool:
     if any(c.dep_ == "nsubj" for c in token.children) and any(c.dep_ in ("acomp", "oprd") and c.lower_ in
                                                               STATE_WORDS for c in token.children):
         return False  # "so it gets cold": a state said of something, part of the request before it
+    pronoun_subject = any(c.dep_ in ("nsubj", "nsubjpass") and c.pos_ == "PRON" for c in token.children)
+    if lemma in ("do", "finish") and pronoun_subject and \
+            any(c.lower_ in vocab.marks_first | vocab.marks_later for c in token.children):
+        return False  # "once that's done", "when you're finished": the end of the step before, not a request
     following = token.nbor().lower_ if token.i + 1 < len(token.doc) else ""
+    previous = token.nbor(-1) if token.i > 0 else None
+    if lemma in PHRASAL_ONLY and following in ("on", "off") and \
+            (previous is None or previous.pos_ not in ("DET", "ADJ", "NOUN", "PROPN", "NUM")):
+        return True  # "... once that's done switch off the lamp": "switch" taken for the light switch
     if f"{token.lower_} {following}" in object_phrases():
         return False  # "watering can", "dish sponge": the first word of an object's name
+    said_of = any(c.dep_ in ("aux", "nsubj") for c in token.children) and token.pos_ == "VERB"
+    if token.lower_ in vocab.verb_synonyms and token.i + 1 < len(token.doc) and \
+            token.nbor().lower_ in ("it", "them", "the", "a", "an", "my", "your", "that", "this", "those", "these") \
+            and (token.i == 0 or token.nbor(-1).lower_ in ("and", ",", "then", "please", "n", "to", "also", "just")):
+        return True  # "... and light it", "then bin the peel": a verb that is also a noun, used as a verb
     if not known_verb(lemma) and not known_verb(token.lower_) and (
-            token.lower_ in object_words() or (token.dep_ == "conj" and token.head.pos_ in ("NOUN", "PROPN"))):
+            ((token.lower_ in object_words() or token.lower_.rstrip("s") in object_words()) and not said_of)
+            or (token.dep_ == "conj" and token.head.pos_ in ("NOUN", "PROPN"))):
         return False  # "the pen and pencil", "apple and lettuce": a noun the tagger took for a verb
+    if lemma in vocab.subject_placing and token.tag_ == "VBG" and token.i > 0 and \
+            token.nbor(-1).pos_ in ("NOUN", "PROPN") and not any(c.dep_ == "aux" for c in token.children):
+        return False  # "... and the phone lying on the bed into a drawer": where the phone is, not a request
     if token.pos_ == "VERB" and token.dep_ in _CLAUSAL and lemma != "be":
         return True
+    if lemma in vocab.subject_placing and token.i + 1 < len(token.doc) and _is_goal_prep(token.nbor()) and \
+            token.i > 0 and token.nbor(-1).pos_ in ("NOUN", "PROPN", "PRON"):
+        return True  # "the pen and book sitting on the dresser belong in a drawer", parsed as a noun
     known = lemma in VERBS or lemma in PHRASAL_ONLY or any(lemma == v for v, _ in PHRASAL) \
         or lemma in vocab.placing_verbs
     if known and token.dep_ in _CLAUSAL and any(c.dep_ == "nsubj" for c in token.children):
@@ -198,13 +223,24 @@ def _subtree(token: Any) -> list[Any]:
     return list(token.subtree)
 
 
-_WORD = re.compile(r"[A-Za-z0-9&']+")
+_WORD = re.compile(r"[A-Za-z0-9&']+(?:-[A-Za-z]+)*")
 
 
 def normalise(text: str) -> str:
-    """Text-speak and informal spellings as ordinary words ("cn u shut the lappy pls")."""
+    """Text-speak, informal spellings and misspelt household words as ordinary words ("cn u shut teh
+    lappy pls", "stik it in the cabnet"); a hyphenated word is looked up whole ("a once-over"), then
+    word by word."""
     informal = vocabulary().informal
-    return _WORD.sub(lambda m: informal.get(m.group(0).lower(), m.group(0)), text)
+
+    def word(m: re.Match[str]) -> str:
+        said = m.group(0)
+        whole = informal.get(said.lower())
+        if whole is not None:
+            return whole
+        parts = said.split("-")
+        return "-".join(informal.get(p.lower()) or spelled(p) for p in parts)
+
+    return _WORD.sub(word, text)
 
 
 def read_frames(text: str, similar_verb: Callable[[str], str | None] | None = None) -> list[Frame]:
@@ -218,9 +254,21 @@ def read_frames(text: str, similar_verb: Callable[[str], str | None] | None = No
         if not predicates:
             words = tuple(w for t in sentence for w in tokenize(t.text) if w not in (",", "."))
             if words:
-                frames.append(Frame(words, Link.START if not frames else Link.UNORDERED,
+                root = next((t for t in sentence if t.dep_ == "ROOT"), None)
+                subject = next((c for c in root.children if c.dep_ == "nsubj"), None) if root is not None else None
+                said = root is not None and _lemma(root) == "be" and not any(
+                    c.tag_ == "MD" or c.dep_ == "neg" for c in root.children) and \
+                    _describes(root, subject, False) is not None and subject is not None and \
+                    subject.lower_ not in _SPEAKERS and subject.pos_ in ("NOUN", "PROPN", "PRON")
+                frames.append(Frame(words, Link.START if not frames else Link.UNORDERED, described=said,
                                     source="".join(t.text_with_ws for t in sentence).strip()))
             continue
+        lead = _verbless_lead(sentence, predicates[0])
+        if lead:  # "both loo rolls into a drawer please, and close it after": a request without a verb first
+            frames.append(Frame(tuple(w for t in lead for w in tokenize(t.text) if w not in (",", ".")),
+                                Link.START if not frames else Link.UNORDERED,
+                                source="".join(t.text_with_ws for t in lead).strip()))
+            sentence = [t for t in sentence if t not in lead]
         owned: dict[int, list[Any]] = {p.i: [] for p in predicates}
         for token in sentence:
             owned[_owner(token, predicates, sentence).i].append(token)
@@ -230,7 +278,23 @@ def read_frames(text: str, similar_verb: Callable[[str], str | None] | None = No
                 frames.append(Frame(frame.condition, frame.link if not frames else Link.UNORDERED))
                 frame = replace(frame, link=Link.SEQUENTIAL)
             frames.append(frame)
+            if frame.then:
+                frames.append(Frame(frame.then, Link.SEQUENTIAL, source=frame.source))
     return frames
+
+
+def _verbless_lead(sentence: Sequence[Any], first: Any) -> list[Any]:
+    """The words before the first predicate when they are a request of their own: a thing and where it goes,
+    then a break ("," / "and" / "then") before the predicate."""
+    lead = [t for t in sentence if t.i < first.i]
+    cut = max((k for k, t in enumerate(lead) if t.lower_ in (",", "and", "then", ";")), default=None)
+    if cut is None or cut == 0:
+        return []
+    words = lead[:cut]
+    has_thing = any(t.pos_ in ("NOUN", "PROPN") and t.lower_ in object_words() for t in words)
+    has_place = any(_is_goal_prep(t) for t in words)
+    said_of = any(t.dep_ in ("nsubj", "nsubjpass") and t.head.i == first.i for t in words)
+    return lead if has_thing and has_place and not said_of else []
 
 
 def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
@@ -274,6 +338,8 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
             action = vocab.action_nouns.get(str(child.lemma_).lower())
             if child.dep_ in ("dobj", "attr") and action is not None:
                 drop.update(t.i for t in child.subtree if t.dep_ in ("det", "amod", "advmod") or t.i == child.i)
+                drop.update(p.i for p in (*child.children, *predicate.children)  # "have a go at the mug"
+                            if p.dep_ == "prep" and p.lower_ in ("at", "on", "with") and p.i > child.i)
                 notes.append(f"'{verb} ... a {child.lower_}' read as '{action}'")
                 verb, lemma = action, action
                 break
@@ -295,14 +361,35 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
     goal_pps = [c for c in predicate.children if c.dep_ in ("prep", "prt", "advmod") and _is_goal_prep(c)]
     goal_pps += [g for c in predicate.children if c.lower_ in _IDLE_ADVERBS | {"away", "down", "up"}
                  for g in c.children if g.dep_ == "prep" and _is_goal_prep(g)]  # "lock it away in the safe"
-    if not goal_pps:  # "put the apple in the fridge" may attach the place to the object
+    if not goal_pps and not _phrasal(predicate, lemma):  # "put the apple in the fridge" may attach the place
+        # to the object; "throw out the bottle on the table" is an idiom, and the table is where the bottle is
         themes = [t for t in tokens if t.head.i == predicate.i and t.dep_ in ("dobj", "dative")]
         themes += [c for t in themes for c in t.conjuncts]
         goal_pps = [c for t in themes for c in t.children if c.dep_ == "prep" and _is_goal_prep(c) and
                     _placing(lemma)]
+    # "shut the lid on the laptop", "open the door of the fridge": the part stands for the thing it is part of
+    for child in [c for c in predicate.children if c.dep_ in ("dobj", "nsubjpass")]:
+        if child.lower_ not in PART_WORDS or _placing(lemma) or VERBS.get(lemma) == Intent.PUT:
+            continue
+        whole = [p for p in (*child.children, *goal_pps) if p.dep_ == "prep" and p.lower_ in ("on", "of")
+                 and any(g.dep_ == "pobj" and g.pos_ in ("NOUN", "PROPN") for g in p.children)]
+        if whole:
+            drop.update({child.i, whole[0].i} | {t.i for t in child.children if t.dep_ == "det"})
+            goal_pps = [g for g in goal_pps if g.i != whole[0].i]
+            notes.append(f"'the {child.lower_} {whole[0].lower_} ...' read as the thing it is part of")
     # locatives: relative clauses and places on the object that are not where it goes
     for token in tokens:
-        if token.i in drop or token.i == predicate.i or token.head.i == predicate.i:
+        if token.i in drop or token.i == predicate.i:
+            continue
+        if _lemma(token) in vocab.subject_placing and token.tag_ == "VBG" and token not in predicates:
+            # "... and the phone lying on the bed into a drawer": where the phone lies, then where it goes
+            where = [c for c in token.children if c.dep_ == "prep" and _is_goal_prep(c)]
+            thing = next((c for c in token.children if c.dep_ == "nsubj"), None)
+            if len(where) >= 2 and thing is not None:
+                drop.update({token.i} | {t.i for t in where[0].subtree})
+                locatives.append(_locative(thing, where[0]))
+                continue
+        if token.head.i == predicate.i:
             continue
         head = token.head
         if head.dep_ not in _THEME_LABELS or head.pos_ not in ("NOUN", "PROPN", "PRON"):
@@ -311,13 +398,18 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
             place = next((c for c in token.subtree if c.dep_ == "prep" and _is_goal_prep(c)), None)
             if place is not None or token.dep_ == "relcl":
                 places = [c for c in token.subtree if c.dep_ == "prep" and _is_goal_prep(c)]
-                keep: set[int] = set()
-                if len(places) >= 2 and not goal_pps and _placing(lemma):
-                    keep = {t.i for t in places[-1].subtree}  # "the knife that is on the counter in the drawer"
-                    goal_pps = [places[-1]]
+                # the request's own verb, parsed inside the clause ("the pen sitting on the dresser belong in
+                # a drawer") stays out of it
+                inside = {t.i for t in token.subtree}
+                keep = {predicate.i} | {t.i for t in predicate.subtree if t.i > predicate.i} \
+                    if predicate.i in inside else set()
+                places = [p for p in places if p.i not in keep]
+                if len(places) >= 2 and (not goal_pps or head.dep_ == "conj") and _placing(lemma):
+                    keep |= {t.i for t in places[-1].subtree}  # "the knife that is on the counter in the drawer"
+                    goal_pps = goal_pps if goal_pps else [places[-1]]
                 drop.update(t.i for t in token.subtree if t.i not in keep)
-                if place is not None:
-                    locatives.append(_locative(head, place))
+                if place is not None and place.i not in keep:
+                    locatives.append(_locative(head, place, stop=predicate.i if keep else None))
         elif token.dep_ == "prep" and _is_goal_prep(token) and token not in goal_pps and \
                 head.dep_ != "pobj" and any(c.dep_ == "pobj" for c in token.children) and \
                 not (head.dep_ == "conj" and _placing(lemma)):  # "... and the watch in the box": a gapped place
@@ -333,15 +425,20 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
             alternative = {t.i for t in first.subtree}
             ambiguous = _locative(theme, first)
     # what the verb means here
+    then: tuple[str, ...] = ()
     has_goal_place = bool(goal_pps) and not any(_phrase([c], 0)[0] in vocab.source_prepositions for c in goal_pps
                                                 if c.lower_ in ("out", "off"))
     intent = VERBS.get(lemma)
-    if has_goal_place and (lemma in vocab.placing_verbs or intent is None) and lemma not in PHRASAL_ONLY and \
-            intent not in (Intent.PUT, Intent.TRASH, Intent.CHILL, Intent.HEAT, Intent.COOK, Intent.TOAST,
-                           Intent.FILL, Intent.WASH, Intent.SLICE, Intent.SWITCH_ON, Intent.SWITCH_OFF,
-                           Intent.OPEN, Intent.CLOSE) and not _phrasal(predicate, lemma):
+    if has_goal_place and (lemma in vocab.placing_verbs or (intent is None and imperative) or
+                           intent == Intent.EMPTY) and \
+            lemma not in PHRASAL_ONLY and \
+            (intent not in _OWN_PLACE or lemma in vocab.placing_and_closing) and not _phrasal(predicate, lemma):
         notes.append(f"'{predicate.lower_}' with a place read as 'put'")
         verb = "put"
+        if lemma in vocab.placing_and_closing:
+            place = goal_pps[-1]
+            then = ("close", *(w for t in place.subtree if t.i != place.i for w in tokenize(t.text)))
+            notes.append(f"'{predicate.lower_} ... {place.lower_} ...' also closes it")
     elif intent is None and not _phrasal(predicate, lemma) and lemma not in vocab.light_verbs \
             and lemma not in vocab.wrappers and similar_verb is not None:
         nearest = similar_verb(lemma)
@@ -354,8 +451,9 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
         verb = "make"  # "I'd like the blinds open", "I want the bowl spotless": the state is the request
         notes.append(f"'{predicate.lower_} ... <state>' read as 'make ... <state>'")
     front = False
+    described = _describes(predicate, subject, negated) and not then
     if lemma in vocab.subject_placing and subject is not None and subject.pos_ in ("NOUN", "PROPN", "PRON") and \
-            subject.lower_ not in ("i", "we", "you", "u") and goal_pps:
+            subject.lower_ not in _SPEAKERS and goal_pps and not described:
         verb, front = "put", True  # "the cutlery goes in the drawer": put the cutlery in the drawer
         notes.append(f"'{predicate.lower_}' with the thing as its subject read as 'put'")
     drop |= _trailing_politeness(tokens, predicate)
@@ -366,7 +464,36 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
     source = "".join(t.text_with_ws for t in sorted(tokens, key=lambda t: t.i)).strip()
     return Frame(words, Link.SEQUENTIAL if waits else Link.UNORDERED, negated=negated, predicate=verb, source=source,
                  locatives=tuple(locatives), notes=tuple(notes), alternative=other, ambiguous=ambiguous,
-                 condition=condition)
+                 condition=condition, described=described, then=then)
+
+
+#: Intents whose place belongs to the request as it is ("heat the soup in the pan", "close the lid on ..."): a
+#: place with them is not a placement.
+_OWN_PLACE = frozenset({Intent.PUT, Intent.TRASH, Intent.CHILL, Intent.HEAT, Intent.COOK, Intent.TOAST, Intent.FILL,
+                        Intent.WASH, Intent.SLICE, Intent.SWITCH_ON, Intent.SWITCH_OFF, Intent.OPEN, Intent.CLOSE})
+#: Subjects that are the speaker or the helper: their clauses are requests or wishes, not how things are.
+_SPEAKERS = frozenset({"i", "we", "you", "u", "ya", "someone", "somebody", "anyone", "anybody", "everyone", "one"})
+#: "I think my phone's off": verbs of opinion whose clause still says how things are.
+_OPINION = frozenset({"think", "reckon", "guess", "believe", "suppose", "notice", "see", "bet", "swear", "feel"})
+#: Auxiliaries that make a clause say how things should be, not how they are.
+_MODALS = frozenset({"should", "must", "could", "would", "can", "will", "shall", "might", "may", "ought", "'d",
+                     "'ll", "need", "needs", "wo", "ca", "have", "has", "got"})
+
+
+def _describes(predicate: Any, subject: Any, negated: bool) -> bool:
+    """"my phone's switched off", "the mug's been sat in the sink", "the credit card is lying on the table":
+    a thing as the subject, a participle or past, no modal, no negation - how things are, not a request."""
+    if subject is None or subject.lower_ in _SPEAKERS or subject.pos_ not in ("NOUN", "PROPN", "PRON") or negated:
+        return False
+    if subject.pos_ == "PRON" and subject.lower_ not in ("it", "they", "that", "this", "these", "those", "he", "she"):
+        return False
+    if any(c.dep_ in ("aux", "auxpass") and c.lower_ in _MODALS and c.tag_ == "MD" for c in predicate.children):
+        return False
+    opinion = predicate.dep_ == "ccomp" and _lemma(predicate.head) in _OPINION
+    if any(c.dep_ == "mark" for c in predicate.children) or (predicate.dep_ in ("advcl", "xcomp", "ccomp")
+                                                             and not opinion):
+        return False  # "once it's cooked", "so it gets cold", "make sure it is off": not a statement
+    return predicate.tag_ in ("VBN", "VBG", "VBD")
 
 
 #: A state word and the word for the opposite state, for "isn't left open", "don't switch it off".
@@ -392,7 +519,8 @@ def _words(tokens: Sequence[Any], drop: set[int], predicate: Any, verb: str, neg
             continue
         words += [verb] if token.i == predicate.i else [w for w in tokenize(token.text) if w not in (",", ".")]
     if negated and words and any(w in _OPPOSITE for w in words[1:]) and \
-            (verb_lemma(verb) or verb) in ("leave", "left", "be", "is", "get", "keep", "stay", "make", "running"):
+            (verb_lemma(verb) or verb) in ("leave", "left", "be", "is", "get", "keep", "stay", "make", "running",
+                                           "sit", "sitting", "stand", "standing", "lie", "lying", "remain"):
         flipped = [_OPPOSITE.get(w, w) for w in words
                    if w not in ("not", "dont", "never", "n", "t") and (w != verb or w in _OPPOSITE)]
         return ("make", *flipped)  # "the tap isn't left running": make it off
@@ -475,8 +603,9 @@ def _is_goal_prep(token: Any) -> bool:
     return False
 
 
-def _locative(head: Any, prep: Any) -> tuple[str, str, str]:
-    landmark = " ".join(t.lower_ for t in prep.subtree if t.i != prep.i and t.dep_ not in ("det", "prep"))
+def _locative(head: Any, prep: Any, stop: int | None = None) -> tuple[str, str, str]:
+    landmark = " ".join(t.lower_ for t in prep.subtree if t.i != prep.i and t.dep_ not in ("det", "prep")
+                        and (stop is None or t.i < stop))
     return head.lower_, prep.lower_, landmark
 
 

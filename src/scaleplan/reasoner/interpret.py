@@ -21,6 +21,7 @@ from scaleplan.reasoner.areas import objects_on, relocations
 from scaleplan.reasoner.categories import known_type
 from scaleplan.reasoner.clauses import Link, RawClause, split_clauses, tokenize, verb_lemma
 from scaleplan.reasoner.commonsense import read_needs
+from scaleplan.reasoner.complaints import as_complaint
 from scaleplan.reasoner.discourse import (
     Discourse,
     clause_after,
@@ -118,6 +119,8 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
     lost_by_clause: list[list[str]] = []
     for raw_clause in raw:
         reading, lost, said = _read_clause(raw_clause, len(readings), reader, present, context)
+        if raw_clause.described and isinstance(scene_types, Scene):
+            reading = as_complaint(reading, raw_clause.tokens, scene_types, said)
         notes += said
         readings.append(reading)
         lost_by_clause.append(lost)
@@ -131,7 +134,7 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
     readings = reverse_links(raw, readings)
     readings = drop_passing_picks(readings, notes)
     readings = drop_superseded_placements(readings, notes)
-    goals = _last_state_wins(unique(g for r in readings for g in r.goals), notes)
+    goals = _closed_with_contents(_last_state_wins(unique(g for r in readings for g in r.goals), notes))
     actions = _merge_actions(readings)
     if not tokens:
         notes.append("empty instruction")
@@ -197,7 +200,7 @@ def _clauses(frames: Sequence[Frame]) -> list[RawClause]:
             link = frame.link if k == 0 else piece.link
             out.append(RawClause(piece.tokens, Link.START if not out else
                                  (Link.UNORDERED if link == Link.START else link),
-                                 frame.parallel or piece.parallel_marked, frame.source))
+                                 frame.parallel or piece.parallel_marked, frame.source, frame.described))
     return out
 
 
@@ -253,6 +256,19 @@ def _last_state_wins(goals: Sequence[GoalEntry], notes: list[str]) -> tuple[Goal
         for g in earlier:
             notes.append(f"'{g}' is a step: a later request leaves it {goal.state.value if goal.state else ''}")
         out = [g for g in out if g not in earlier] + [goal]
+    return tuple(out)
+
+
+def _closed_with_contents(goals: Sequence[GoalEntry]) -> tuple[GoalEntry, ...]:
+    """"Put the keys in the box and close it": one goal, the box closed with the keys in it (not some box
+    closed and some box holding the keys). Only where one placement and one open/closed state name the type."""
+    out = list(goals)
+    for state_goal in [g for g in goals if g.state in (GoalState.CLOSED, GoalState.OPENED) and not g.contains]:
+        placed = [g for g in out if g.name == state_goal.name and g.contains and g.state is None]
+        if len(placed) != 1 or sum(1 for g in out if g.name == state_goal.name and not g.contains) != 1:
+            continue
+        merged = replace(placed[0], state=state_goal.state)
+        out = [merged if g is placed[0] else g for g in out if g is not state_goal]
     return tuple(out)
 
 
@@ -356,7 +372,7 @@ def _with_purposes(clauses: Sequence[RawClause]) -> list[RawClause]:
         main, purpose = tokens[:cut], tokens[cut + 1 :]
         if len(purpose) == 1:
             purpose = (*purpose, "it")
-        out.append(RawClause(main, clause.link, clause.parallel_marked, clause.source))
+        out.append(RawClause(main, clause.link, clause.parallel_marked, clause.source, clause.described))
         out.append(RawClause(purpose, Link.SEQUENTIAL, clause.parallel_marked, clause.source))
     return out
 

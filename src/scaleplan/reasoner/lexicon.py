@@ -233,16 +233,18 @@ class Lexicon:
     parallel_words: frozenset[str]
     fillers: frozenset[str]
     adjectives: frozenset[str]
+    dirt_words: frozenset[str]
+    opposite_states: Mapping[GoalState, GoalState]
 
 
 _WORD_SETS = ("phrasal_only", "destination_words", "source_words", "all_words", "any_words", "near_words", "liquids",
-              "pronouns", "sequential_words", "parallel_words", "fillers", "adjectives")
+              "pronouns", "sequential_words", "parallel_words", "fillers", "adjectives", "dirt_words")
 
 
 def load_vocabulary(text: str | None = None, *, source: str = "vocabulary.yaml") -> Lexicon:
     """Parse and check the vocabulary (the shipped ``reasoner/data/vocabulary.yaml`` when ``text`` is None)."""
     data = as_sections(read_data(source, text), source,
-                       ("verbs", "phrasal_verbs", "state_words", "number_words", *_WORD_SETS))
+                       ("verbs", "phrasal_verbs", "state_words", "number_words", "opposite_states", *_WORD_SETS))
     phrasal: dict[tuple[str, str], Intent] = {}
     for phrase, intent in inverted(data["phrasal_verbs"], source, "phrasal_verbs", _as_intent, phrase=True).items():
         verb, *particle = phrase.split()
@@ -256,6 +258,9 @@ def load_vocabulary(text: str | None = None, *, source: str = "vocabulary.yaml")
         phrasal=MappingProxyType(phrasal),
         state_words=MappingProxyType(inverted(data["state_words"], source, "state_words", _as_state)),
         number_words=MappingProxyType(numbers),
+        opposite_states=MappingProxyType({
+            GoalState(_as_state(k, source, "opposite_states")): GoalState(_as_state(v, source, "opposite_states"))
+            for k, v in as_mapping(data["opposite_states"], source, "opposite_states").items()}),
         **{name: frozenset(as_words(data[name], source, name)) for name in _WORD_SETS},
     )
 
@@ -295,6 +300,10 @@ PARALLEL_WORDS: frozenset[str] = _LEXICON.parallel_words
 FILLERS: frozenset[str] = _LEXICON.fillers
 #: Adjectives that do not change the object type.
 ADJECTIVES: frozenset[str] = _LEXICON.adjectives
+#: Words saying a thing is dirty ("filthy", "covered in ..."), in a statement of how things are.
+DIRT_WORDS: frozenset[str] = _LEXICON.dirt_words
+#: A state said to hold -> the state a person saying so wants instead ("it's stone cold": hot).
+OPPOSITE_STATES: Mapping[GoalState, GoalState] = _LEXICON.opposite_states
 
 
 def number_word(word: str) -> int | None:

@@ -44,7 +44,8 @@ _IGNORABLE = (FILLERS | ADJECTIVES | frozenset(STATE_WORDS) | PIECE_WORDS | ALL_
               | DESTINATION_WORDS | SOURCE_WORDS | PART_WORDS | _SEPARATORS | LIQUIDS
               | frozenset({"same", "one", "ones", "of", "sure", "only", "again", "away", "back", "out", "place",
                            "where", "belong", "belongs", "if", "when", "not", "no", "than", "more", "many", "few",
-                           "couple", "pair", "dozen", "both", "single", "x", "robot", "water"}))
+                           "couple", "pair", "dozen", "both", "single", "x", "robot", "water", "once", "before",
+                           "until", "till"}))
 
 
 @dataclass(frozen=True)

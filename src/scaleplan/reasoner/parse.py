@@ -48,6 +48,14 @@ def load() -> None:
     _nlp()
 
 
+def english_strings() -> frozenset[str] | None:
+    """The words the English pipeline has seen (its string store, lower case), or None without it."""
+    try:
+        return frozenset(s.lower() for s in _nlp().vocab.strings if s.isalpha())
+    except ParserMissing:
+        return None
+
+
 def sentences(text: str) -> list[str]:
     """The text cut into sentences at ``. ! ? ;`` and line breaks (a first cut; the parser does the rest)."""
     return [s.strip() for s in _SENTENCE_END.split(text[:MAX_CHARS]) if s.strip()]

@@ -13,6 +13,7 @@ light_verbs: [give, have, do, take, get, make]
 # Nouns that name an action, as objects of a light verb: noun -> the verb it stands for.
 action_nouns:
   scrub: scrub
+  go: clean  # "have a go at the mug": the work it needs, for a dish or a surface
   wash: wash
   rinse: rinse
   clean: clean
@@ -56,7 +57,11 @@ verb_synonyms:
 # "pop the bread in the toaster") they are a placement, whatever they mean alone.
 placing_verbs: [drop, throw, toss, chuck, pop, stick, shove, slip, tuck, bung, plonk, plop, dump, stuff, slide,
                 push, get, send, hang, rest, sit, stand, lean, line, pack, lay, set, leave, return, park, load,
-                lock, belong, live, go, store, keep, file, shelve, pile, heap, nestle, perch, wedge]
+                lock, belong, live, go, store, keep, file, shelve, pile, heap, nestle, perch, wedge, stow, stash,
+                prop, plant, settle]
+
+# Placing verbs that also shut the place: "lock my phone away in the safe" (put it in, close the safe).
+placing_and_closing: [lock, seal]
 
 # Verbs whose subject is the thing placed: "the cutlery goes in the drawer", "it lives on the sofa".
 subject_placing: [go, belong, live, sit, stay, stand, rest, lie, end]
@@ -84,6 +89,23 @@ politeness: [would, could, will, can, you, please, thanks, thank, cheers, ta, fo
 # Informal spellings and text-speak, as ordinary English words (applied word by word before parsing).
 informal:
   u: you
+  # hyphenated nouns for an action, read whole ("give the mirror a once-over")
+  once-over: wipe
+  going-over: clean
+  wipe-down: wipe
+  scrub-down: scrub
+  rinse-out: rinse
+  clean-up: tidy
+  tidy-up: tidy
+  washing-up: dishes
+  teh: the
+  sum1: someone
+  some1: someone
+  any1: anyone
+  em: them
+  wud: would
+  wld: would
+  shud: should
   ya: you
   ur: your
   pls: please

@@ -30,7 +30,7 @@ verbs:
   push: [push, pushes, shove]
   pull: [pull, pulls, tug, drag]
   make: [make, makes, ensure]
-  switch_off: [deactivate, stop]
+  switch_off: [deactivate, stop, kill, kills, snuff, douse, extinguish]
 
 # Phrasal verbs: intent -> "verb particle". The particle may come right after the verb or after its
 # object ("turn the light off").
@@ -77,6 +77,19 @@ state_words:
   "FILLED": [filled, full]
   "EMPTY": [empty, emptied, bare, cleared]
 
+# Said of how something is ("my phone's switched off", "it's stone cold"), a state wants its opposite.
+opposite_states:
+  "ON": "OFF"
+  "OFF": "ON"
+  OPENED: CLOSED
+  CLOSED: OPENED
+  COLD: HOT
+  HOT: COLD
+
+# Words saying something is dirty, in a statement of how things are ("the mug's filthy").
+dirt_words: [dirty, filthy, grubby, mucky, manky, grimy, stained, greasy, sticky, smeared, smeary, spattered,
+             splattered, splashed, smudged, crusty, gross, disgusting, minging, grotty, covered, caked, encrusted]
+
 # Counts written as words (digits are read by lexicon.number_word).
 number_words:
   a: 1
@@ -122,7 +135,10 @@ fillers: [the, a, an, please, kindly, can, could, would, you, robot, robots, i, 
           should, must, will, shall, there, here, so, that, which, who, whose, let, lets, let's, do, does, done, sure,
           up, down, properly, nicely, gently, help, thing, things, item, items, object, objects, stuff, all, every,
           each, any, piece, pieces, slice, slices, bit, bits, then, first, after, next, finally, lastly, while, at,
-          same, time, with, using, use, by, for, it's, its, room, kitchen, living, bedroom, bathroom, area, house, home]
+          same, time, with, using, use, by, for, it's, its, room, kitchen, living, bedroom, bathroom, area, house, home,
+          re, ve, ll, m, d, s, t, today, tonight, soon, already, still, really, right, afterwards,
+          day, days, week, weeks, hour, hours, minute, minutes, morning, evening, afternoon, ago, yesterday,
+          tomorrow, weekend, ages]
 # Adjectives that do not change the object type.
 adjectives: [red, green, yellow, blue, white, black, brown, orange, purple, pink, grey, gray, silver, golden, big,
              small, large, little, tiny, huge, new, old, dirty, clean, fresh, ripe, raw, whole, entire, nearby, nearest,
