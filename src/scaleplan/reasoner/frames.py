@@ -160,6 +160,9 @@ def _is_predicate(token: Any, sentence: Sequence[Any]) -> bool:
     if any(c.dep_ == "nsubj" for c in token.children) and any(c.dep_ in ("acomp", "oprd") and c.lower_ in
                                                               STATE_WORDS for c in token.children):
         return False  # "so it gets cold": a state said of something, part of the request before it
+    if token.lower_ in STATE_WORDS and any(c.dep_ in ("nsubj", "nsubjpass") and c.lower_ in ("i", "we")
+                                           for c in token.children):
+        return False  # "I'm chilled to the bone": how the speaker feels, not a request
     pronoun_subject = any(c.dep_ in ("nsubj", "nsubjpass") and c.pos_ == "PRON" for c in token.children)
     if lemma in ("do", "finish") and pronoun_subject and \
             any(c.lower_ in vocab.marks_first | vocab.marks_later for c in token.children):
@@ -367,6 +370,11 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
         themes += [c for t in themes for c in t.conjuncts]
         goal_pps = [c for t in themes for c in t.children if c.dep_ == "prep" and _is_goal_prep(c) and
                     _placing(lemma)]
+    stated = any(t.lower_ in STATE_WORDS and t.i > predicate.i and t.dep_ not in ("prep",) for t in tokens)
+    wanted_at = _wanted_at(predicate) if lemma in ("want", "like", "need", "prefer") and not negated and \
+        not stated else None
+    if wanted_at is not None:
+        goal_pps = [*goal_pps, wanted_at]
     # "shut the lid on the laptop", "open the door of the fridge": the part stands for the thing it is part of
     for child in [c for c in predicate.children if c.dep_ in ("dobj", "nsubjpass")]:
         if child.lower_ not in PART_WORDS or _placing(lemma) or VERBS.get(lemma) == Intent.PUT:
@@ -445,11 +453,13 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
         if nearest is not None and nearest != lemma:
             notes.append(f"'{predicate.lower_}' read as '{nearest}' by similarity")
             verb = nearest
-    if lemma in ("want", "like", "need", "prefer", "wish") and any(
-            t.lower_ in STATE_WORDS and t.i > predicate.i and t.dep_ not in ("prep",) for t in tokens) and \
+    if lemma in ("want", "like", "need", "prefer", "wish") and stated and \
             any(c.dep_ in ("dobj", "ccomp", "xcomp", "oprd") for c in predicate.children):
         verb = "make"  # "I'd like the blinds open", "I want the bowl spotless": the state is the request
         notes.append(f"'{predicate.lower_} ... <state>' read as 'make ... <state>'")
+    elif wanted_at:
+        verb = "put"  # "they'll want the remote handy on the coffee table": a thing wanted in a place
+        notes.append(f"'{predicate.lower_} the ... on/in ...' read as 'put'")
     front = False
     described = _describes(predicate, subject, negated) and not then
     if lemma in vocab.subject_placing and subject is not None and subject.pos_ in ("NOUN", "PROPN", "PRON") and \
@@ -480,9 +490,28 @@ _MODALS = frozenset({"should", "must", "could", "would", "can", "will", "shall",
                      "'ll", "need", "needs", "wo", "ca", "have", "has", "got"})
 
 
+def _wanted_at(predicate: Any) -> Any:
+    """"I want my phone on the bedside table": the object of a wish, with a place, is a thing to put there.
+    The place's preposition, or None."""
+    theme = next((c for c in predicate.children if c.dep_ == "dobj" and c.pos_ in ("NOUN", "PROPN")), None)
+    if theme is None:
+        return None
+    named = [t for t in (theme, *theme.children) if t.dep_ in ("dobj", "amod", "compound") and
+             t.lower_ in object_words()]  # "the remote handy": the small parser makes "remote" the adjective
+    if not named:
+        return None
+    places = [c for c in (*theme.children, *predicate.children) if c.dep_ == "prep" and _is_goal_prep(c)]
+    places += [g for c in (*theme.children, *predicate.children) if c.dep_ in ("amod", "oprd", "acomp", "advmod")
+               for g in c.children if g.dep_ == "prep" and _is_goal_prep(g)]  # "the remote handy on the table"
+    return next((p for p in places if any(g.dep_ == "pobj" and g.lower_ in object_words() for g in p.children)), None)
+
+
 def _describes(predicate: Any, subject: Any, negated: bool) -> bool:
     """"my phone's switched off", "the mug's been sat in the sink", "the credit card is lying on the table":
     a thing as the subject, a participle or past, no modal, no negation - how things are, not a request."""
+    if subject is not None and subject.lower_ in ("i", "we") and _lemma(predicate) == "leave" and \
+            predicate.tag_ in ("VBD", "VBN") and not negated:
+        return True  # "I left my mobile switched off": how the mobile is now
     if subject is None or subject.lower_ in _SPEAKERS or subject.pos_ not in ("NOUN", "PROPN", "PRON") or negated:
         return False
     if subject.pos_ == "PRON" and subject.lower_ not in ("it", "they", "that", "this", "these", "those", "he", "she"):

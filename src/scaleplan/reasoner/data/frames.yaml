@@ -138,7 +138,8 @@ informal:
   veggies: vegetables
   loo: toilet
   brekkie: breakfast
-  cuppa: cup of tea
+  cuppa: tea
+  footy: football
   sarnie: sandwich
   hob: stove
   tap: faucet

@@ -112,6 +112,10 @@ roles:
   exercise_gear: {types: [Dumbbell, BasketBall, TennisRacket, BaseballBat]}
   cushion: {types: [Pillow]}
   seat: {types: [ArmChair, Sofa, Bed, Chair, Stool]}
+  box: {types: [Box]}
+  timepiece: {types: [Watch]}
+  newspaper: {types: [Newspaper]}
+  dirtyable: {flags: [dirtyable]}
   portable: {flags: [pickupable]}
   # what a small child can hurt themselves with or break, when it is left within reach
   child_hazard: {types: [SprayBottle, SoapBottle, Dumbbell, BaseballBat, Pen, Pencil, Bowl, Plate,
@@ -246,7 +250,8 @@ needs:
     description: a dark room (to rest, to sleep in the day, to see a screen)
     cues:
       strong: [make it dark, make the room dark, darken the room, darker in here, dark in here please, blackout,
-               dim the lights, lights down, lights low]
+               dim the lights, lights down, lights low, properly dark, pitch black, pitch dark, room dark,
+               completely dark, dark in here for]
       weak: [darker]
     examples:
       - can you make it darker in here
@@ -678,8 +683,9 @@ needs:
   make_bed:
     description: an unmade bed
     cues:
-      strong: [make the bed, unmade bed, bed is unmade, made bed, bed is a mess]
-      weak: [sheets, duvet]
+      strong: [make the bed, unmade bed, bed is unmade, made bed, bed is a mess, rumpled, crumpled, bed made,
+               made up bed, straighten the bed, do the bed, bed's a mess, bed looks a mess]
+      weak: [sheets, duvet, bedding, covers]
     examples:
       - the bed hasn't been made
       - please make my bed
@@ -698,7 +704,8 @@ needs:
     description: safety with small children around
     cues:
       strong: [kids, children, child, toddler, baby, little one, childproof, child-proof, babyproof, grandkids, grandchildren,
-               grandchild, little nephew, little niece,
+               grandchild, little nephew, little niece, grandson, granddaughter, toddling, crawling, nipper, tot,
+               little boy, little girl, little lad, youngster, youngsters,
                the kids are still up, safe for the kids]
       weak: [safe, safety, dangerous, hurt themselves]
     examples:
@@ -936,7 +943,8 @@ needs:
     description: watching television
     cues:
       strong: [watch tv, watch television, watch the news, watch the game, watch the match, watching tv,
-               my show, tv show, telly, the game is on, channel]
+               my show, tv show, telly, the game is on, channel, the footy, the football, the rugby, the cricket,
+               the big game, the final, a film on the tv]
       weak: [tv, television, show, series, episode]
     examples:
       - I want to watch some TV
@@ -1307,7 +1315,9 @@ needs:
     description: looking for a personal thing (hand it over)
     cues:
       strong: [where are my, where's my, where is my, where have my, where did i put my, where the heck, where on earth,
-               can't find my, cannot find my, can never find, lost my, misplaced my, find my, looking for my]
+               can't find my, cannot find my, can never find, lost my, misplaced my, find my, looking for my,
+               can't leave without my, cannot leave without my, won't leave without my, not without my,
+               bring me my, fetch my, grab my, need my, hand me my]
       weak: [where, lost, misplaced]
     examples:
       - has anyone seen my glasses
@@ -1582,7 +1592,9 @@ needs:
     description: keeping valuables safe
     cues:
       strong: [valuables, burglar, burglars, break-in, break in, thieves, robbed, lock up my, keep safe, jewellery,
-               jewelry, don't trust, house-sitter, house sitter, decorators, workmen, builders, tradesmen]
+               jewelry, don't trust, house-sitter, house sitter, decorators, workmen, builders, tradesmen,
+               gets into everything, get into everything, can't get at, can't get into, get his hands on,
+               get her hands on, light-fingered, pockets anything, anywhere near my, hands off my]
       weak: [steal, stolen, safe, secure]
     examples:
       - I'm worried about burglars
@@ -1599,3 +1611,88 @@ needs:
     goals:
       - {role: valuables, named: prefer, into: safe, state: CLOSED, when: [not_in_safe],
          why: "valuables shut in the safe, the ones named if any"}
+
+  somewhere_to_sit:
+    description: a seat to sit or lie on that has things on it
+    cues:
+      strong: [somewhere to sit, room to sit, curl up in, curl up on, sit on the sofa, sit on the settee, sit on the
+               couch, sit in the armchair, buried under, make room on, space on the sofa, nowhere to sit]
+      weak: [sit, seat, settle, lie down on, stretch out]
+    examples:
+      - I want to sit down but the sofa is covered in stuff
+      - there's no room on the couch for me
+      - I'd like to curl up in the armchair
+      - the chair has things piled on it and I need to sit
+      - my guests will want to sit on the sofa
+      - I want to stretch out on the settee
+      - clear me a space to sit
+      - the armchair is full of junk and I want to read in it
+    goals:
+      - {role: seat, named: only, state: EMPTY, why: "the seat named, with nothing on it to sit on"}
+
+  posting_something:
+    description: sending a thing by post
+    cues:
+      strong: [posting it, post it, posting this, mail it, mailing it, send it back, sending it back, parcel, ship it,
+               post office, posting back, send it to]
+      weak: [post, send, mail, return]
+    examples:
+      - I need to post this back to my sister
+      - can you get this ready to mail
+      - I'm sending my brother's watch back to him
+      - it has to go in the post tomorrow
+      - I'm returning this to the shop by post
+      - this needs packing up to send
+      - wrap it up, I'm posting it
+    goals:
+      - {role: portable, named: only, into: box, state: CLOSED, why: "the thing named packed in a box and closed"}
+
+  something_dirty:
+    description: something said to be dirty
+    cues:
+      strong: [filthy, grimy, grubby, mucky, manky, smeared, smeary, smudged, spattered, splattered, streaky,
+               fingerprints, toothpaste on the mirror, covered in toothpaste, crusty, caked, needs a clean,
+               needs cleaning, needs a wash, could do with a wipe, could do with a clean]
+      weak: [dirty, stained, greasy, sticky, gross, messy]
+    examples:
+      - the mirror is covered in splashes
+      - the mug has got tea stains all over it
+      - someone has left fingerprints all over the mirror
+      - that plate is disgusting
+      - the pan is caked in grease
+      - the bowl could do with a wash
+      - there's dried food stuck to the pot
+      - the cloth is filthy
+    goals:
+      - {role: dirtyable, named: only, state: CLEANED, why: "the thing named, cleaned"}
+
+  going_for_a_run:
+    description: going out for a run or a jog (a watch to time it)
+    cues:
+      strong: [for a jog, go for a run, going for a run, off for a run, going jogging, go jogging, out running,
+               time my run, my 5k, my 10k, couch to 5k, park run, parkrun]
+      weak: [jog, run, running, jogging, lap, laps]
+    examples:
+      - I'm heading out for a run
+      - time for my morning jog
+      - I want to see how fast I can do my lap of the park
+      - I'm training for a half marathon, going out now
+      - I'm off for a quick run round the block
+      - I want to beat my best time today
+    goals:
+      - {role: timepiece, state: PICKED, why: "a watch to time the run"}
+
+  done_with_something:
+    description: something finished with, that is rubbish now
+    cues:
+      strong: [finished with the paper, done with the paper, finished with yesterday's, old newspaper,
+               yesterday's paper, yesterday's newspaper, last week's paper, finished reading the paper, read the paper already]
+      weak: [finished with, done with, old, yesterday's]
+    examples:
+      - I've read today's paper, I don't need it any more
+      - that newspaper is from last week
+      - I'm done with the paper, it can go
+      - nobody wants yesterday's news lying about
+      - the old paper is just clutter now
+    goals:
+      - {role: newspaper, into: garbage_can, why: "an old newspaper is rubbish: it goes in the bin"}
