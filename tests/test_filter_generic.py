@@ -10,10 +10,10 @@ from hypothesis import strategies as st
 
 from scaleplan.errors import InputError, UnknownObjectError
 from scaleplan.graph.filtering import filter_problem, goal_from_terminal
+from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.model import Atom, Literal, Problem, TypedName
 from scaleplan.pddl.parse import parse_domain, parse_problem, read_domain
 from scaleplan.pddl.write import domain_to_pddl, problem_to_pddl
-from scaleplan.planners.grounding import GroundAction
 from scaleplan.planners.registry import PLANNERS, PlanStatus
 from scaleplan.validator import validate_plan
 

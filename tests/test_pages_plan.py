@@ -8,9 +8,9 @@ from pathlib import Path
 
 from scaleplan.cli.main import main
 from scaleplan.pages.plan_page import gantt_svg
+from scaleplan.pddl.ground import GroundAction
 from scaleplan.pipeline.allocate import Allocation, Option
 from scaleplan.pipeline.outcome import Mode, PlanOutcome, Subtask, TimedAction
-from scaleplan.planners.grounding import GroundAction
 from scaleplan.schedule import Schedule, Step
 
 

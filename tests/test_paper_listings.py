@@ -22,9 +22,9 @@ import pytest
 
 from scaleplan.graph.action_graph import action_graph
 from scaleplan.graph.filtering import FILTER_MODES, filter_problem
+from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.model import ROOT_TYPE
 from scaleplan.pddl.parse import read_domain, read_problem
-from scaleplan.planners.grounding import GroundAction
 from scaleplan.planners.registry import PLANNERS, PlanStatus
 
 PAPER = Path(__file__).parent / "fixtures" / "pddl" / "paper"

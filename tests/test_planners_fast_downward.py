@@ -5,9 +5,9 @@ from __future__ import annotations
 import pytest
 
 from planning_cases import BLOCKS, BLOCKS_TOWER5, case
+from scaleplan.pddl.ground import GroundAction
 from scaleplan.planners import fast_downward
 from scaleplan.planners.fast_downward import FastDownwardPlanner, parse_sas_plan, run_fast_downward
-from scaleplan.planners.grounding import GroundAction
 from scaleplan.planners.registry import PlanStatus
 
 needs_fd = pytest.mark.skipif(fast_downward.driver_path() is None, reason="up-fast-downward is not installed")

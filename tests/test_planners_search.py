@@ -5,9 +5,10 @@ from __future__ import annotations
 import pytest
 
 from planning_cases import BLOCKS, KITCHEN, case, cases
+from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.model import Atom, Literal
 from scaleplan.pddl.parse import parse_domain, parse_problem
-from scaleplan.planners.grounding import GroundAction, ground
+from scaleplan.planners.grounding import ground
 from scaleplan.planners.registry import PLANNERS, PlanStatus
 from scaleplan.validator import validate_plan
 

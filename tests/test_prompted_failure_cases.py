@@ -17,10 +17,9 @@ from scaleplan.domains import load_domain
 from scaleplan.domains.household import to_ground_action
 from scaleplan.llm import CallLog
 from scaleplan.llm.scripted import ScriptedModel
+from scaleplan.pddl.ground import GroundAction, apply
 from scaleplan.pipeline import prompted
 from scaleplan.pipeline.outcome import StageFailure, SubtaskPlan
-from scaleplan.pipeline.subplans import apply
-from scaleplan.planners.grounding import GroundAction
 from scaleplan.robots import DEFAULT_TEAM
 from scaleplan.schedule import Step
 from scaleplan.validator import validate_plan

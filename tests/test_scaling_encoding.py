@@ -15,10 +15,11 @@ from scaleplan.domains.household import (
     with_goal,
 )
 from scaleplan.graph.filtering import filter_problem
+from scaleplan.pddl.ground import apply_all
 from scaleplan.pddl.model import Atom, Literal
 from scaleplan.pipeline.decompose import plan_options
 from scaleplan.pipeline.outcome import Subtask
-from scaleplan.pipeline.subplans import SubtaskSolver, apply_all, solve_subtask
+from scaleplan.pipeline.subplans import SubtaskSolver, solve_subtask
 from scaleplan.planners.grounding import ground
 from scaleplan.planners.reachability import supported_schemas
 from scaleplan.robots import DEFAULT_TEAM, Robot

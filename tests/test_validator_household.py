@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from scaleplan.domains import load_domain
 from scaleplan.domains.household import describe, goal_for, ground_terminal_action, problem_from_scene, with_goal
+from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.model import Literal
-from scaleplan.planners.grounding import GroundAction
 from scaleplan.planners.registry import PLANNERS
 from scaleplan.robots import DEFAULT_TEAM
 from scaleplan.task import TerminalAction

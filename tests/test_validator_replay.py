@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from planning_cases import case
+from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.model import Atom, Literal
-from scaleplan.planners.grounding import GroundAction
 from scaleplan.validator import ValidationResult, ValidationStatus, validate_plan, validate_schedule
 
 KITCHEN = case("kitchen-store")

@@ -33,8 +33,9 @@ import enum
 from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass
 
+from scaleplan.pddl.ground import GroundAction, GroundEffects, instantiate
 from scaleplan.pddl.model import EQUALITY, ActionSchema, Atom, Domain, Literal, Problem
-from scaleplan.planners.grounding import GroundAction, objects_of, substitute
+from scaleplan.planners.grounding import objects_of
 
 Describe = Callable[[Literal], str]
 RobotOf = Callable[[GroundAction], "str | None"]
@@ -142,14 +143,6 @@ class _Replay:
                               f"must be a {param.type}"), ValidationStatus.BAD_ARGUMENTS
         return schema, "", ValidationStatus.VALID
 
-    @staticmethod
-    def instantiate(schema: ActionSchema, action: GroundAction) -> tuple[list[Literal], set[Atom], set[Atom]]:
-        binding = dict(zip((p.name for p in schema.parameters), (a.lower() for a in action.args), strict=True))
-        pre = [Literal(substitute(lit.atom, binding), lit.positive) for lit in schema.preconditions]
-        add = {substitute(a, binding) for a in schema.add_effects}
-        delete = {substitute(a, binding) for a in schema.del_effects} - add
-        return pre, add, delete
-
     def holds(self, lit: Literal) -> bool:
         if lit.atom.predicate == EQUALITY:
             return (lit.atom.args[0] == lit.atom.args[1]) == lit.positive
@@ -165,30 +158,30 @@ class _Replay:
 
     def step(self, index: int, actions: Sequence[GroundAction], robots: frozenset[str]) -> ValidationResult | None:
         """Apply one (parallel) step; a failed result, or None when it went through."""
-        effects: list[tuple[GroundAction, list[Literal], set[Atom], set[Atom]]] = []
+        effects: list[tuple[GroundAction, GroundEffects]] = []
         for action in actions:
             schema, problem, status = self.resolve(action)
             if schema is None:
                 return self.fail(index, action, status, problem)
-            effects.append((action, *self.instantiate(schema, action)))
+            effects.append((action, instantiate(schema, [a.lower() for a in action.args])))
         conflict = self.conflict(index, effects, robots)
         if conflict is not None:
             return conflict
-        for action, pre, _, _ in effects:
-            unmet = tuple(lit for lit in pre if not self.holds(lit))
+        for action, ground in effects:
+            unmet = tuple(lit for lit in ground.preconditions if not self.holds(lit))
             if unmet:
                 reasons = "; ".join(self.fact(lit) for lit in unmet)
                 return self.fail(index, action, ValidationStatus.PRECONDITION, f"{self.who(action)}: {reasons}", unmet)
-        deleted = set().union(*(d for _, _, _, d in effects))
-        added = set().union(*(a for _, _, a, _ in effects))
+        deleted = set().union(*(g.delete for _, g in effects))
+        added = set().union(*(g.add for _, g in effects))
         self.state = frozenset((self.state - deleted) | added)
         return None
 
-    def conflict(self, index: int, effects: list[tuple[GroundAction, list[Literal], set[Atom], set[Atom]]],
+    def conflict(self, index: int, effects: list[tuple[GroundAction, GroundEffects]],
                  robots: frozenset[str]) -> ValidationResult | None:
-        for i, (a, pre_a, add_a, del_a) in enumerate(effects):
+        for i, (a, ground_a) in enumerate(effects):
             robot_a = self.robot_of(a)
-            for b, pre_b, add_b, del_b in effects[i + 1:]:
+            for b, ground_b in effects[i + 1:]:
                 robot_b = self.robot_of(b)
                 if robot_a is not None and robot_a == robot_b:
                     return self.fail(index, b, ValidationStatus.CONFLICT,
@@ -197,12 +190,11 @@ class _Replay:
                 if shared and not {a.name.lower(), b.name.lower()} & self.share_actions:
                     return self.fail(index, b, ValidationStatus.CONFLICT,
                                      f"{a} and {b} use {', '.join(shared)} at the same time")
-                for x, y in (((a, pre_a, add_a, del_a), (b, pre_b, add_b, del_b)),
-                             ((b, pre_b, add_b, del_b), (a, pre_a, add_a, del_a))):
-                    clash = _interference(x[1], x[2], y[2], y[3])
+                for (x, ground_x), (y, ground_y) in (((a, ground_a), (b, ground_b)), ((b, ground_b), (a, ground_a))):
+                    clash = _interference(ground_x, ground_y)
                     if clash is not None:
                         return self.fail(index, b, ValidationStatus.CONFLICT,
-                                         f"{y[0]} and {x[0]} interfere: {y[0]} changes {clash}, which {x[0]} relies on")
+                                         f"{y} and {x} interfere: {y} changes {clash}, which {x} relies on")
         return None
 
     def finish(self, steps: int) -> ValidationResult:
@@ -215,10 +207,11 @@ class _Replay:
                                 ValidationStatus.VALID, self.state)
 
 
-def _interference(pre: list[Literal], add: set[Atom], other_add: set[Atom], other_delete: set[Atom]) -> Atom | None:
+def _interference(this: GroundEffects, other: GroundEffects) -> Atom | None:
     """An atom the other action deletes that this one needs or adds, or adds that this one needs false."""
-    needed = {lit.atom for lit in pre if lit.positive} | add
-    clash = sorted(other_delete & needed) or sorted({lit.atom for lit in pre if not lit.positive} & other_add)
+    needed = {lit.atom for lit in this.preconditions if lit.positive} | this.add
+    clash = sorted(other.delete & needed) or sorted({lit.atom for lit in this.preconditions if not lit.positive}
+                                                     & other.add)
     return clash[0] if clash else None
 
 

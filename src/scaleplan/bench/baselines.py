@@ -45,6 +45,7 @@ from scaleplan.domains import load_domain
 from scaleplan.domains.household import HouseholdProblem, problem_from_scene, to_ground_action, to_steps
 from scaleplan.errors import InputError, PDDLError
 from scaleplan.llm import CallLog, ChatModel, ask
+from scaleplan.pddl.ground import GroundAction, State, apply, holds
 from scaleplan.pddl.model import Domain, Literal, Problem
 from scaleplan.pddl.parse import parse_problem
 from scaleplan.pddl.write import domain_to_pddl
@@ -65,8 +66,6 @@ from scaleplan.pipeline.prompted.render import (
     unfiltered,
 )
 from scaleplan.pipeline.prompted.templates import load_template
-from scaleplan.pipeline.subplans import State, apply, holds
-from scaleplan.planners.grounding import GroundAction
 from scaleplan.planners.registry import PLANNERS
 from scaleplan.robots import Team
 from scaleplan.schedule import Schedule, Step

@@ -29,10 +29,10 @@ from scaleplan.domains.household import goal_for, ground_terminal_action, proble
 from scaleplan.errors import InputError
 from scaleplan.files import write_files
 from scaleplan.graph.filtering import FILTER_MODES, FilteredProblem, filter_problem
+from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.model import Domain, Problem
 from scaleplan.pddl.parse import read_problem
 from scaleplan.pddl.write import domain_to_pddl, problem_to_pddl
-from scaleplan.planners.grounding import GroundAction
 from scaleplan.printable import MAX_MESSAGE_CHARS as LONG
 from scaleplan.printable import markup_safe, printable
 from scaleplan.robots import parse_team

@@ -19,10 +19,10 @@ from pathlib import Path
 from scaleplan.cli.output import stdout_console
 from scaleplan.domains import load_domain
 from scaleplan.errors import InputError
+from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.parse import read_problem
 from scaleplan.pipeline.translate import read_plan_document
 from scaleplan.planners.fast_downward import parse_sas_plan
-from scaleplan.planners.grounding import GroundAction
 from scaleplan.validator import validate_plan
 
 

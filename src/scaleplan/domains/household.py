@@ -45,7 +45,7 @@ from scaleplan.domains.household_steps import (
     to_steps,
 )
 from scaleplan.domains.household_words import describe, describe_unmet, goal_from_entries, unmet_message
-from scaleplan.planners.grounding import GroundAction
+from scaleplan.pddl.ground import GroundAction
 
 __all__ = [
     "ACTIONS",

@@ -22,8 +22,8 @@ from scaleplan.domains.household_problem import (
     kind_name,
 )
 from scaleplan.errors import InputError, UnknownObjectError
+from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.model import Atom, Literal
-from scaleplan.planners.grounding import GroundAction
 from scaleplan.robots import SKILLS
 from scaleplan.schedule import Step
 from scaleplan.task import TerminalAction

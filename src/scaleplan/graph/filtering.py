@@ -29,7 +29,7 @@ Property tests check it with a complete search on generated scenes.
 ...   (:action get :parameters (?r - r ?o - o) :precondition (at ?r ?o) :effect (got ?r ?o)))''')
 >>> p = parse_problem('''(define (problem p) (:domain d) (:objects bot - r a b c - o) (:init)
 ...   (:goal (got bot a)))''', d)
->>> from scaleplan.planners.grounding import GroundAction
+>>> from scaleplan.pddl.ground import GroundAction
 >>> f = filter_problem(d, p, [GroundAction("get", ("?", "a"))])
 >>> f.relevant_objects, f.kept_actions, f"{f.object_ratio:.2f}"
 (('a', 'bot'), ('get', 'go'), '0.50')
@@ -50,7 +50,7 @@ OPEN = "?"
 
 
 class TerminalLike(Protocol):
-    """A ground action (``scaleplan.planners.grounding.GroundAction`` fits): a schema name and arguments."""
+    """A ground action (``scaleplan.pddl.ground.GroundAction`` fits): a schema name and arguments."""
 
     @property
     def name(self) -> str: ...

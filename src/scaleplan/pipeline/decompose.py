@@ -28,12 +28,12 @@ from dataclasses import dataclass, replace
 from scaleplan.domains import household
 from scaleplan.domains.household import HouseholdProblem
 from scaleplan.graph.filtering import FilteredProblem
+from scaleplan.pddl.ground import GroundAction, State, apply_all
 from scaleplan.pddl.model import Literal
 from scaleplan.pipeline.allocate import Option
 from scaleplan.pipeline.outcome import Proposal, Subtask
 from scaleplan.pipeline.relevance import GroundedTask
-from scaleplan.pipeline.subplans import State, SubtaskSolver, apply_all
-from scaleplan.planners.grounding import GroundAction
+from scaleplan.pipeline.subplans import SubtaskSolver
 from scaleplan.robots import Team
 
 MAX_COALITION = 2

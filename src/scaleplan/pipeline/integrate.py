@@ -22,13 +22,12 @@ from dataclasses import dataclass
 from scaleplan.domains import household
 from scaleplan.domains.household import HouseholdProblem
 from scaleplan.errors import InputError
+from scaleplan.pddl.ground import GroundAction, State, apply_all
 from scaleplan.pddl.model import Domain
 from scaleplan.pipeline.allocate import Allocation
 from scaleplan.pipeline.decompose import touched_objects
 from scaleplan.pipeline.navigation import place_navigation
 from scaleplan.pipeline.outcome import Subtask, SubtaskPlan, TimedAction
-from scaleplan.pipeline.subplans import State, apply_all
-from scaleplan.planners.grounding import GroundAction
 from scaleplan.schedule import Schedule, Step
 from scaleplan.task import TerminalAction
 

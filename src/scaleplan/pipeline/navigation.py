@@ -14,8 +14,8 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
+from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.model import Domain
-from scaleplan.planners.grounding import GroundAction
 
 NAVIGATION_ACTION = "gotoobject"
 LOCATION_PREDICATE = "at"

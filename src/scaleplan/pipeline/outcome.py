@@ -14,8 +14,8 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import TYPE_CHECKING
 
+from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.model import Literal
-from scaleplan.planners.grounding import GroundAction
 from scaleplan.schedule import Schedule
 from scaleplan.task import GoalEntry, TerminalAction
 

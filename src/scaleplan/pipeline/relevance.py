@@ -14,10 +14,10 @@ from scaleplan.domains import household
 from scaleplan.domains.household import HouseholdProblem
 from scaleplan.errors import InputError
 from scaleplan.graph.filtering import FilteredProblem, filter_problem
+from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.model import Domain, Literal, TypedName
 from scaleplan.pddl.model import Problem as PDDLProblem
 from scaleplan.pipeline.outcome import Proposal
-from scaleplan.planners.grounding import GroundAction
 from scaleplan.robots import Team
 from scaleplan.world.scene import Scene
 

@@ -22,12 +22,12 @@ from dataclasses import dataclass
 from scaleplan.domains import household
 from scaleplan.domains.household import HouseholdProblem
 from scaleplan.graph.filtering import FilteredProblem
+from scaleplan.pddl.ground import GroundAction, State
 from scaleplan.pddl.model import Domain, Literal
 from scaleplan.pipeline.integrate import robot_objects
 from scaleplan.pipeline.navigation import last_places, place_navigation
 from scaleplan.pipeline.outcome import Repair, Subtask, TimedAction
-from scaleplan.pipeline.subplans import State, solve_subtask
-from scaleplan.planners.grounding import GroundAction
+from scaleplan.pipeline.subplans import solve_subtask
 from scaleplan.validator import ValidationResult, ValidationStatus, validate_schedule
 
 GOAL_SUBTASK = "goal"

@@ -24,6 +24,7 @@ from scaleplan.domains import load_domain
 from scaleplan.errors import InputError, PlanningError
 from scaleplan.graph.filtering import FilteredProblem
 from scaleplan.llm import CallLog, ChatModel, make_model
+from scaleplan.pddl.ground import GroundAction, State
 from scaleplan.pddl.model import Domain
 from scaleplan.pddl.write import domain_to_pddl, problem_to_pddl
 from scaleplan.pipeline import translate
@@ -45,9 +46,8 @@ from scaleplan.pipeline.recovery import recover
 from scaleplan.pipeline.relevance import GroundedTask, filter_task, ground_proposal, keep_objects, unfiltered
 from scaleplan.pipeline.repair import repair, validate
 from scaleplan.pipeline.request import Filtering, PlanRequest
-from scaleplan.pipeline.subplans import State, SubtaskSolver, restricted_problem
+from scaleplan.pipeline.subplans import SubtaskSolver, restricted_problem
 from scaleplan.planners.fast_downward import sas_plan_text
-from scaleplan.planners.grounding import GroundAction
 from scaleplan.robots import Team, parse_team
 from scaleplan.scoring.metrics import score_task
 from scaleplan.sim.executor import execute

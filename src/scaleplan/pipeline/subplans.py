@@ -5,8 +5,8 @@ state reached so far (restricted to the filtered objects), robots not chosen are
 removed with every atom that mentions them, and the goal is the subtask's goal.
 Plans therefore only ever name the chosen robots.
 
-States are frozensets of ground atoms over the full problem; an action's effects come
-from instantiating its schema (no grounding of the whole problem is needed).
+States are frozensets of ground atoms over the full problem (:mod:`scaleplan.pddl.ground`
+applies an action to one without grounding the whole problem).
 
 A job solves many subtasks on one filtered problem (every robot, every pair, every
 subtask). :class:`SubtaskSolver` grounds that problem once and, for the built-in
@@ -23,44 +23,12 @@ from collections.abc import Collection, Iterable, Sequence
 from dataclasses import replace
 
 from scaleplan.errors import InputError
+from scaleplan.pddl.ground import State
 from scaleplan.pddl.model import Atom, Domain, Literal, Problem
-from scaleplan.planners.grounding import (
-    GroundAction,
-    GroundTask,
-    ground,
-    split_goal,
-    static_predicates,
-    substitute,
-)
+from scaleplan.planners.grounding import GroundTask, ground, split_goal, static_predicates
 from scaleplan.planners.heuristics import BitTask, SuccessorGenerator
 from scaleplan.planners.registry import PLANNERS, PlanResult
 from scaleplan.planners.search import BuiltinPlanner, Searched, search_bits
-
-State = frozenset[Atom]
-
-
-def apply(domain: Domain, state: State, action: GroundAction) -> State:
-    """The state after ``action`` (its effects applied, preconditions not checked)."""
-    try:
-        schema = domain.action(action.name)
-    except KeyError:
-        raise InputError(f"{action} is not an action of domain {domain.name}") from None
-    if len(schema.parameters) != len(action.args):
-        raise InputError(f"{action} has {len(action.args)} arguments; {schema.name} takes {len(schema.parameters)}")
-    binding = {p.name: a for p, a in zip(schema.parameters, action.args, strict=True)}
-    added = {substitute(a, binding) for a in schema.add_effects}
-    deleted = {substitute(a, binding) for a in schema.del_effects} - added
-    return frozenset((state - deleted) | added)
-
-
-def apply_all(domain: Domain, state: State, actions: Iterable[GroundAction]) -> State:
-    for action in actions:
-        state = apply(domain, state, action)
-    return state
-
-
-def holds(state: State, goal: Sequence[Literal]) -> bool:
-    return all((lit.atom in state) == lit.positive for lit in goal)
 
 
 def restricted_problem(problem: Problem, state: State, robots: Collection[str], all_robots: Collection[str],

@@ -38,7 +38,7 @@ from typing import Any
 
 from scaleplan import __version__
 from scaleplan.errors import InputError, ScaleplanError
-from scaleplan.planners.grounding import GroundAction
+from scaleplan.pddl.ground import GroundAction
 from scaleplan.robots import SKILLS, Robot, Team, make_team
 from scaleplan.schedule import Schedule, Step
 from scaleplan.sim.executor import SkillRecord, execute, execution_order

@@ -23,9 +23,9 @@ import time
 from collections.abc import Sequence
 from pathlib import Path
 
+from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.model import Domain, Problem
 from scaleplan.pddl.write import domain_to_pddl, problem_to_pddl
-from scaleplan.planners.grounding import GroundAction
 from scaleplan.planners.reachability import supported_schemas
 from scaleplan.planners.result import PlanResult, PlanStatus
 

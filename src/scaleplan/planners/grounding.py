@@ -8,7 +8,7 @@ dropped from the operators (they hold in every reachable state), and so are
 negative preconditions on atoms that can never become true.
 
 The order of everything is deterministic: operators are sorted by
-:class:`GroundAction`.
+:class:`~scaleplan.pddl.ground.GroundAction`.
 
 >>> from scaleplan.pddl.model import ActionSchema, Atom, Domain, Literal, Predicate, Problem, TypedName
 >>> move = ActionSchema("move", (TypedName("?a"), TypedName("?b")),
@@ -27,43 +27,11 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from operator import itemgetter
 
+from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.model import EQUALITY, ActionSchema, Atom, Domain, Literal, Problem
-from scaleplan.planners.reachability import objects_of, reachable_bindings, static_predicates, substitute, terms_of
+from scaleplan.planners.reachability import objects_of, reachable_bindings, static_predicates, terms_of
 
-__all__ = ["GroundAction", "GroundTask", "Operator", "ground", "objects_of", "split_goal", "static_predicates",
-           "substitute"]
-
-
-@dataclass(frozen=True, order=True)
-class GroundAction:
-    """An action schema name applied to object names.
-
-    >>> str(GroundAction("pickupobject", ("robot1", "apple_1")))
-    '(pickupobject robot1 apple_1)'
-    >>> GroundAction.parse("(PickupObject robot1 apple_1)")
-    GroundAction(name='pickupobject', args=('robot1', 'apple_1'))
-    """
-
-    name: str
-    args: tuple[str, ...] = ()
-
-    def __post_init__(self) -> None:
-        if not self.name or any(not a for a in self.args):
-            raise ValueError(f"a ground action needs a name and non-empty arguments, got {self.name!r} {self.args!r}")
-
-    def __str__(self) -> str:
-        return f"({' '.join((self.name, *self.args))})"
-
-    @classmethod
-    def parse(cls, text: str) -> GroundAction:
-        """``"(name a b)"`` (a line of a Fast Downward ``sas_plan``), lower-cased; ValueError if malformed."""
-        body = text.strip()
-        if not (body.startswith("(") and body.endswith(")")):
-            raise ValueError(f"not a ground action: {text!r} (expected '(name arg ...)')")
-        words = body[1:-1].lower().split()
-        if not words or any(c in w for w in words for c in "()"):
-            raise ValueError(f"not a ground action: {text!r} (expected '(name arg ...)')")
-        return cls(words[0], tuple(words[1:]))
+__all__ = ["GroundTask", "Operator", "ground", "objects_of", "split_goal", "static_predicates"]
 
 
 @dataclass(frozen=True)

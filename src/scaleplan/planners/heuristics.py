@@ -11,7 +11,8 @@ relaxed plan's actions applicable in the state. Both return ``INFINITY`` only wh
 the goal is unreachable even in the relaxation, which proves a dead end.
 
 >>> from scaleplan.pddl.model import Atom
->>> from scaleplan.planners.grounding import GroundAction, GroundTask, Operator
+>>> from scaleplan.pddl.ground import GroundAction
+>>> from scaleplan.planners.grounding import GroundTask, Operator
 >>> a, b = Atom("a"), Atom("b")
 >>> op = Operator(GroundAction("make-b"), frozenset({a}), frozenset(), frozenset({b}), frozenset())
 >>> bt = BitTask.encode(GroundTask(frozenset({a}), frozenset({b}), frozenset(), (op,)))
@@ -23,8 +24,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.model import Atom
-from scaleplan.planners.grounding import GroundAction, GroundTask
+from scaleplan.planners.grounding import GroundTask
 
 INFINITY = 1 << 60
 

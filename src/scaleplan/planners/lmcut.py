@@ -9,7 +9,8 @@ Unit action costs; negative preconditions are seen through the "not-atom" facts 
 :class:`~scaleplan.planners.heuristics.RelaxedExploration`.
 
 >>> from scaleplan.pddl.model import Atom
->>> from scaleplan.planners.grounding import GroundAction, GroundTask, Operator
+>>> from scaleplan.pddl.ground import GroundAction
+>>> from scaleplan.planners.grounding import GroundTask, Operator
 >>> from scaleplan.planners.heuristics import BitTask, RelaxedExploration
 >>> a, b, c = Atom("a"), Atom("b"), Atom("c")
 >>> ops = (Operator(GroundAction("ab"), frozenset({a}), frozenset(), frozenset({b}), frozenset()),

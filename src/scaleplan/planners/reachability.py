@@ -32,11 +32,6 @@ Term = int | str  # a parameter position, or a constant
 Key = tuple[str, tuple[str, ...]]  # (predicate, args): a ground atom without the dataclass overhead
 
 
-def substitute(atom: Atom, binding: dict[str, str]) -> Atom:
-    """``atom`` with its variables replaced by their values in ``binding`` (unbound ones kept)."""
-    return Atom(atom.predicate, tuple(binding.get(a, a) for a in atom.args))
-
-
 def objects_of(domain: Domain, problem: Problem) -> dict[str, str]:
     """Object name -> type, constants of the domain included."""
     typed = {c.name: c.type for c in domain.constants}

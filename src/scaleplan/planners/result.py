@@ -11,8 +11,8 @@ import enum
 from dataclasses import dataclass
 from typing import Protocol
 
+from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.model import Domain, Problem
-from scaleplan.planners.grounding import GroundAction
 
 
 class PlanStatus(enum.Enum):

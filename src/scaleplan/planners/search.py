@@ -28,8 +28,9 @@ from collections.abc import Callable
 from typing import Literal as TypingLiteral
 
 from scaleplan.errors import PlanningTimeoutError
+from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.model import Domain, Literal, Problem
-from scaleplan.planners.grounding import GroundAction, GroundTask, ground
+from scaleplan.planners.grounding import GroundTask, ground
 from scaleplan.planners.heuristics import INFINITY, BitTask, RelaxedExploration, SuccessorGenerator
 from scaleplan.planners.lmcut import LandmarkCut
 from scaleplan.planners.result import PlanResult, PlanStatus
