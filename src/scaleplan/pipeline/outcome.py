@@ -2,7 +2,8 @@
 
 A run never raises for a failure the world or a model can cause: it returns a
 :class:`PlanOutcome` whose ``failure`` names the stage and the reason, with
-everything the earlier stages produced (STYLE.md point 8).
+everything the earlier stages produced (STYLE.md point 8). Inside the run a stage
+returns its value or raises :class:`StageFailed`, and the orchestrator records it.
 """
 
 from __future__ import annotations
@@ -136,6 +137,30 @@ class ExecutionRepair:
 class StageFailure:
     stage: Stage
     message: str
+
+
+class StageFailed(Exception):
+    """What a stage raises when it cannot produce its value; the orchestrator records it as the run's failure.
+
+    ``had`` are the :class:`PlanOutcome` fields the stage produced before it failed (recorded with the
+    failure), ``notes`` what it noted on the way. Not a :class:`~scaleplan.errors.ScaleplanError`: it is the
+    stages' channel to the orchestrator, and never leaves :func:`scaleplan.pipeline.run.plan_instruction`.
+
+    >>> failed = StageFailed(Stage.DECOMPOSE, "no robot can do s1", subtasks=())
+    >>> failed.failure, dict(failed.had)
+    (StageFailure(stage=<Stage.DECOMPOSE: 'decompose'>, message='no robot can do s1'), {'subtasks': ()})
+    """
+
+    def __init__(self, stage: Stage, message: str, *, notes: tuple[str, ...] = (), **had: object) -> None:
+        super().__init__(f"{stage.value}: {message}")
+        self.stage = stage
+        self.message = message
+        self.notes = notes
+        self.had: Mapping[str, object] = MappingProxyType(had)
+
+    @property
+    def failure(self) -> StageFailure:
+        return StageFailure(self.stage, self.message)
 
 
 @dataclass(frozen=True)

@@ -1,13 +1,26 @@
-"""The Scale-Plan pipeline end to end: the top-level function reads like the paper's figure.
+"""The Scale-Plan pipeline end to end: :func:`plan_instruction` reads like the paper's Fig. 3.
 
     instruction -> propose -> filter -> decompose -> allocate -> integrate
                 -> validate/repair -> translate -> execute -> score
 
-With the offline reasoner (``llm="offline"``), proposals come from
-:mod:`scaleplan.reasoner` and sub-plans from the planner on the filtered problem.
-With a model, each stage asks it (:mod:`scaleplan.pipeline.prompted`) and the model
-writes the sub-plans itself; ``verified`` mode then validates and repairs them before
-anything runs, ``scale-plan`` mode runs them as written (the paper's method).
+Each stage returns its value or raises :class:`~scaleplan.pipeline.outcome.StageFailed`;
+:func:`plan_instruction` records either in the :class:`~scaleplan.pipeline.outcome.PlanOutcome`.
+Which implementation a stage uses is chosen once per run, from :data:`STAGES`:
+
+============================  ====================  =====================  ========================  ===========
+backend, mode                 propose               decompose (+allocate)  integrate                 validate
+============================  ====================  =====================  ========================  ===========
+offline, verified             offline reasoner      planner per subtask    merge                     repair
+offline, scale-plan           offline reasoner      planner per subtask    merge                     as written
+model, verified               model                 model                  merge, repair after       repair
+model, scale-plan             model                 model                  model (merge if unusable) as written
+============================  ====================  =====================  ========================  ===========
+
+``oracle_goals`` replaces proposing with the task's own goals; filtering is chosen by
+the request's filtering (:data:`FILTERS`). With the offline reasoner the planner writes
+every sub-plan; with a model the model writes them, ``verified`` mode validates and
+repairs them before anything runs, ``scale-plan`` mode runs them as written (the paper's
+method) and, in execution, does not recover from a failed step.
 """
 
 from __future__ import annotations
@@ -15,10 +28,11 @@ from __future__ import annotations
 import json
 import re
 import time
-from collections.abc import Callable
-from dataclasses import replace
+from collections.abc import Callable, Iterator, Mapping
+from contextlib import contextmanager
+from dataclasses import dataclass, replace
 from types import MappingProxyType
-from typing import TypeVar
+from typing import TYPE_CHECKING, Literal, ParamSpec, TypeVar
 
 from scaleplan.domains import load_domain
 from scaleplan.errors import InputError, PlanningError
@@ -28,14 +42,17 @@ from scaleplan.pddl.ground import GroundAction, State
 from scaleplan.pddl.model import Domain
 from scaleplan.pddl.write import domain_to_pddl, problem_to_pddl
 from scaleplan.pipeline import translate
-from scaleplan.pipeline.allocate import AllocationTask, Option, allocate
+from scaleplan.pipeline.allocate import Allocation, AllocationTask, Option, allocate
 from scaleplan.pipeline.decompose import decompose_offline
 from scaleplan.pipeline.integrate import ground_schedule, grounded_steps, integrate, step_subtasks, to_schedule
 from scaleplan.pipeline.outcome import (
+    ExecutionRepair,
     Mode,
     PlanOutcome,
     Proposal,
+    Repair,
     Stage,
+    StageFailed,
     StageFailure,
     Subtask,
     SubtaskPlan,
@@ -49,50 +66,22 @@ from scaleplan.pipeline.request import Filtering, PlanRequest
 from scaleplan.pipeline.subplans import SubtaskSolver, restricted_problem
 from scaleplan.planners.fast_downward import sas_plan_text
 from scaleplan.robots import Team, parse_team
+from scaleplan.schedule import Schedule
 from scaleplan.scoring.metrics import score_task
 from scaleplan.sim.executor import execute
 from scaleplan.sim.protocol import Simulator
 from scaleplan.world.library import load_scene
 from scaleplan.world.scene import Scene
 
+if TYPE_CHECKING:
+    from scaleplan.sim.executor import ExecutionResult
+    from scaleplan.validator import ValidationResult
+
 T = TypeVar("T")
+P = ParamSpec("P")
 Artefacts = dict[str, str]
-
-
-class _Run:
-    """Bookkeeping of one run: stage timings, and the outcome built up as stages finish."""
-
-    def __init__(self, request: PlanRequest, scene: Scene, log: CallLog) -> None:
-        self.outcome = PlanOutcome(request.instruction, scene.name, request.mode)
-        self.log = log
-        self.seconds: dict[str, float] = {}
-
-    def timed(self, stage: Stage, work: Callable[[], T]) -> T:
-        start = time.perf_counter()
-        try:
-            return work()
-        finally:
-            self.seconds[stage.value] = self.seconds.get(stage.value, 0.0) + time.perf_counter() - start
-
-    def update(self, **values: object) -> None:
-        self.outcome = replace(self.outcome, **values)  # type: ignore[arg-type]
-
-    def fail(self, stage: Stage, message: str) -> PlanOutcome:
-        self.update(failure=StageFailure(stage, message))
-        return self.finish()
-
-    def finish(self) -> PlanOutcome:
-        model_seconds = sum(r.latency_s for r in self.log.records)
-        self.update(seconds=MappingProxyType(dict(self.seconds)), model_seconds=model_seconds)
-        return self.outcome
-
-
-def _scene(request: PlanRequest) -> Scene:
-    return request.scene if isinstance(request.scene, Scene) else load_scene(request.scene)
-
-
-def _team(request: PlanRequest) -> Team:
-    return request.robots if isinstance(request.robots, tuple) else parse_team(request.robots)
+Producer = Callable[[Subtask, tuple[str, ...], State], tuple[GroundAction, ...] | str]
+"""A subtask's ground actions for the chosen robots from a state, or why there are none."""
 
 
 def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
@@ -106,243 +95,400 @@ def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
     request's ``llm`` and ``sim`` (tests, benchmarks); a given ``proposal`` replaces the propose
     stage (benchmarks that scale the number of goals). The artefacts are also the outcome's ``artefacts``.
     """
-    outcome, artefacts = _plan_instruction(request, model, simulator, proposal)
-    return replace(outcome, artefacts=MappingProxyType(dict(artefacts))), artefacts
+    job = _job(request, model)
+    stages = stages_for(request, offline=job.model is None)
+    run = _Run(request, job.scene, job.log)
+    try:
+        if proposal is None:
+            proposal = run.stage(Stage.PROPOSE, stages.propose, job)
+        run.record(proposal=proposal, notes=proposal.notes)
+        _require_goals(proposal)
+        grounded = run.stage(Stage.FILTER, _ground, job, proposal, scoped=stages.scoped)
+        run.note(*grounded.notes)
+        filtered = run.stage(Stage.FILTER, FILTERS[request.filtering_used], job, grounded, proposal)
+        run.record(filtered=filtered)
+        run.keep({"domain.pddl": domain_to_pddl(filtered.domain), "problem.pddl": problem_to_pddl(filtered.problem)})
+        parts = run.stage(Stage.DECOMPOSE, stages.decompose, job, proposal, grounded, filtered)
+        run.record(subtasks=parts.subtasks, subtask_options=MappingProxyType(parts.options))
+        allocation = run.stage(Stage.ALLOCATE, _allocate, parts, job.team)
+        run.record(allocation=allocation)
+        parts = replace(parts, produce=_recorded(parts.produce, filtered, grounded, run.artefacts))
+        integrated = run.stage(Stage.INTEGRATE, stages.integrate, job, parts, allocation, grounded, filtered)
+        run.note(*integrated.notes)
+        checked = run.stage(Stage.VALIDATE, stages.validate, job, parts, integrated.timed, grounded, filtered)
+        run.record(timed_plan=checked.timed, validation=checked.validation, repairs=checked.repairs)
+        schedule = run.stage(Stage.TRANSLATE, to_schedule, grounded.hp, checked.timed)
+        steps = step_subtasks(grounded.hp, checked.timed)
+        run.record(schedule=schedule, step_subtasks=steps)
+        run.keep(run.stage(Stage.TRANSLATE, _translate, job, proposal, checked, schedule, steps))
+        if request.execute:
+            with _simulator(job, simulator) as sim:
+                execution, fixes = run.stage(Stage.EXECUTE, stages.execute, job, sim, schedule)
+            run.record(execution=execution, execution_repairs=fixes)
+            goals = request.goals or proposal.goals
+            if goals:
+                run.record(score=run.stage(Stage.SCORE, score_task, goals, execution.final_objects, execution.cleaned))
+    except StageFailed as failed:
+        run.record(failure=failed.failure, **failed.had)
+        run.note(*failed.notes)
+    return run.finish(), run.artefacts
 
 
-def _plan_instruction(request: PlanRequest, model: ChatModel | None, simulator: Simulator | None,
-                      proposal: Proposal | None) -> tuple[PlanOutcome, Artefacts]:
-    scene = _scene(request)
-    team = _team(request)
-    domain = load_domain("household")
-    offline = model is None and request.llm == "offline"
-    if model is None and not offline:
-        model = make_model(request.llm, base_url=request.base_url, timeout_s=request.llm_timeout,
-                           no_cache=not request.use_cache)
-    log = CallLog()
-    run = _Run(request, scene, log)
-    artefacts: Artefacts = {}
+# -- the stage table ---------------------------------------------------------------------------------------
 
-    # propose
-    if proposal is None:
-        proposed = run.timed(Stage.PROPOSE, lambda: _propose(request, scene, domain, model, log))
-        if isinstance(proposed, StageFailure):
-            return run.fail(proposed.stage, proposed.message), _calls(artefacts, log)
-        proposal = proposed
-    run.update(proposal=proposal, notes=proposal.notes)
+@dataclass(frozen=True)
+class Job:
+    """What every stage may read: the request, the scene and team, the domain, the model and its call log."""
+
+    request: PlanRequest
+    scene: Scene
+    team: Team
+    domain: Domain
+    model: ChatModel | None
+    log: CallLog
+
+
+@dataclass(frozen=True)
+class Decomposition:
+    """The subtasks, who could do each (the allocation's choices), and how a subtask's actions are produced."""
+
+    subtasks: tuple[Subtask, ...]
+    options: Mapping[str, tuple[Option, ...]]
+    produce: Producer
+    plans: tuple[SubtaskPlan, ...] = ()
+    """The sub-plans a model wrote (none when the planner writes them)."""
+
+
+@dataclass(frozen=True)
+class Integrated:
+    timed: tuple[TimedAction, ...]
+    notes: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class Checked:
+    timed: tuple[TimedAction, ...]
+    validation: ValidationResult
+    repairs: tuple[Repair, ...] = ()
+
+
+Executed = tuple["ExecutionResult", tuple[ExecutionRepair, ...]]
+
+
+@dataclass(frozen=True)
+class Stages:
+    """One row of :data:`STAGES`: the implementation of each stage that differs between backends and modes."""
+
+    propose: Callable[[Job], Proposal]
+    scoped: bool
+    """Grounding limits PutObject to the task's destinations: right when a planner writes every sub-plan."""
+    decompose: Callable[[Job, Proposal, GroundedTask, FilteredProblem], Decomposition]
+    integrate: Callable[[Job, Decomposition, Allocation, GroundedTask, FilteredProblem], Integrated]
+    validate: Callable[[Job, Decomposition, tuple[TimedAction, ...], GroundedTask, FilteredProblem], Checked]
+    execute: Callable[[Job, Simulator, Schedule], Executed]
+
+
+Backend = Literal["offline", "model"]
+
+
+def stages_for(request: PlanRequest, *, offline: bool) -> Stages:
+    """The row of :data:`STAGES` for a run; ``oracle_goals`` replaces proposing with the task's own goals."""
+    stages = STAGES["offline" if offline else "model", request.mode]
+    return replace(stages, propose=_propose_from_goals) if request.oracle_goals else stages
+
+
+# -- propose ----------------------------------------------------------------------------------------------
+
+def _propose_offline(job: Job) -> Proposal:
+    return propose_offline(job.request.instruction, job.scene)
+
+
+def _propose_from_goals(job: Job) -> Proposal:
+    return propose_from_goals(job.request.goals, job.scene)
+
+
+def _propose_by_model(job: Job) -> Proposal:
+    from scaleplan.pipeline import prompted
+
+    return _unless_failed(prompted.propose(_model(job), job.log, job.request.instruction, job.domain, job.scene))
+
+
+def _require_goals(proposal: Proposal) -> None:
     if not proposal.terminal_actions and not proposal.goals:
         unknown = f" (not understood: {', '.join(proposal.ungrounded)})" if proposal.ungrounded else ""
-        return run.fail(Stage.PROPOSE, f"no goal could be read from the instruction{unknown}"), _calls(artefacts, log)
-
-    # filter
-    try:
-        grounded = run.timed(Stage.FILTER, lambda: ground_proposal(proposal, scene, team,
-                                                                    force_action=request.force_action,
-                                                                    scoped=offline))
-    except InputError as exc:
-        return run.fail(Stage.FILTER, str(exc)), _calls(artefacts, log)
-    run.update(notes=(*proposal.notes, *grounded.notes))
-    filtered = run.timed(Stage.FILTER, lambda: _filter(request, domain, grounded, scene, proposal, model, log))
-    if isinstance(filtered, StageFailure):
-        return run.fail(filtered.stage, filtered.message), _calls(artefacts, log)
-    run.update(filtered=filtered)
-    artefacts["domain.pddl"] = domain_to_pddl(filtered.domain)
-    artefacts["problem.pddl"] = problem_to_pddl(filtered.problem)
-
-    # decompose, allocate
-    hp = grounded.hp
-    if offline:
-        # one grounding of the filtered problem serves every subtask, robot and pair (robots masked)
-        solver = SubtaskSolver(filtered.domain, filtered.problem, [hp.pddl_names[r.name] for r in team],
-                               planner=request.planner, timeout=request.planner_timeout)
-        try:
-            subtasks, options = run.timed(Stage.DECOMPOSE, lambda: decompose_offline(
-                grounded, proposal, filtered, team, planner=request.planner, timeout=request.planner_timeout,
-                solver=solver))
-        except InputError as exc:
-            return run.fail(Stage.DECOMPOSE, str(exc)), _calls(artefacts, log)
-        run.update(subtasks=subtasks)
-        stuck = [f"{s.id} ({s.description}): {options[s.id].failure}" for s in subtasks if not options[s.id].plans]
-        if stuck:
-            return run.fail(Stage.DECOMPOSE, "no robot or pair of robots can do " + "; ".join(stuck)), \
-                _calls(artefacts, log)
-        choices = {s.id: options[s.id].options() for s in subtasks}
-        produce = _planner_producer(grounded, solver)
-        model_plans: tuple[SubtaskPlan, ...] | None = None
-    else:
-        assert model is not None
-        made = run.timed(Stage.DECOMPOSE, lambda: _model_subtasks(request, model, log, proposal, filtered, grounded,
-                                                                   team))
-        if isinstance(made, StageFailure):
-            return run.fail(made.stage, made.message), _calls(artefacts, log)
-        subtasks, model_plans = made
-        run.update(subtasks=subtasks)
-        by_id = {p.subtask: p for p in model_plans}
-        choices = {s.id: (Option(by_id[s.id].robots, len(by_id[s.id].steps)),) for s in subtasks
-                   if s.id in by_id and by_id[s.id].robots}
-        produce = _model_producer(filtered, grounded, by_id)
-    run.update(subtask_options=MappingProxyType(choices))
-    try:
-        allocation = run.timed(Stage.ALLOCATE, lambda: allocate(
-            [AllocationTask(s.id, s.depends_on) for s in subtasks], choices, [r.name for r in team]))
-    except PlanningError as exc:
-        return run.fail(Stage.ALLOCATE, str(exc)), _calls(artefacts, log)
-    run.update(allocation=allocation)
-
-    # integrate: with a model, scale-plan asks it (the paper's combiner); the deterministic merge is verified's
-    # choice, and the fallback when the model's schedule fails its checks
-    produce = _recorded(produce, filtered, grounded, artefacts)
-    merged: tuple[TimedAction, ...] | StageFailure | None = None
-    if model_plans is not None and request.mode is Mode.SCALE_PLAN:
-        merged = run.timed(Stage.INTEGRATE, lambda: _model_integrate(model, log, subtasks, model_plans, team,
-                                                                     grounded, filtered))
-        if isinstance(merged, StageFailure):
-            run.update(notes=(*run.outcome.notes, f"the model's integration was not usable ({merged.message}); "
-                              "the subtask plans were merged deterministically"))
-    if isinstance(merged, tuple):
-        timed_plan = merged
-    else:
-        integration = run.timed(Stage.INTEGRATE, lambda: integrate(filtered.domain, hp, subtasks, allocation,
-                                                                   filtered.problem.init, produce))
-        if integration.failures and (offline or request.mode is Mode.SCALE_PLAN):
-            return run.fail(Stage.INTEGRATE, "; ".join(integration.failures)), _calls(artefacts, log)
-        timed_plan = integration.timed
-
-    # validate, repair
-    if request.mode is Mode.VERIFIED:
-        repaired = run.timed(Stage.VALIDATE, lambda: repair(
-            domain, filtered, hp, subtasks, timed_plan, planner=request.planner, timeout=request.planner_timeout,
-            max_repairs=request.max_repairs))
-        timed_plan, validation = repaired.timed, repaired.validation
-        run.update(repairs=repaired.repairs)
-    else:
-        validation = run.timed(Stage.VALIDATE, lambda: validate(domain, hp, timed_plan))
-    run.update(timed_plan=timed_plan, validation=validation)
-    if request.mode is Mode.VERIFIED and not validation.valid:
-        return run.fail(Stage.VALIDATE, f"the plan is still invalid after repair: {validation.message}"), \
-            _calls(artefacts, log)
-
-    # translate
-    schedule = run.timed(Stage.TRANSLATE, lambda: to_schedule(hp, timed_plan))
-    run.update(schedule=schedule, step_subtasks=step_subtasks(hp, timed_plan))
-    about = translate.plan_context(
-        instruction=request.instruction, scene_spec=request.scene if isinstance(request.scene, str) else scene.name,
-        mode=request.mode.value, goals=request.goals or proposal.goals, terminal_actions=proposal.terminal_actions,
-        valid=validation.valid, validation=validation.message,
-        pddl_plan=[(a.time, str(a.action), a.subtask) for a in timed_plan],
-        step_subtasks=run.outcome.step_subtasks)
-    try:  # the translator re-checks skills and robots: a schedule that slipped past them is a recorded failure
-        document, script = run.timed(Stage.TRANSLATE, lambda: translate.translate(
-            schedule, team, scene, force_action=request.force_action, about=about))
-    except InputError as exc:
-        return run.fail(Stage.TRANSLATE, str(exc)), _calls(artefacts, log)
-    artefacts["plan.json"] = json.dumps(document, indent=2, sort_keys=True) + "\n"
-    artefacts["plan.py"] = script
-
-    # execute, score
-    if request.execute:
-        sim = simulator or make_simulator(request.sim, len(team), thor_platform=request.thor_platform)
-        try:
-            execution = run.timed(Stage.EXECUTE, lambda: execute(schedule, sim, scene, team,
-                                                                 force_action=request.force_action))
-            if request.mode is Mode.VERIFIED and execution.failures and request.max_execution_repairs > 0:
-                def replan(observed: Scene, live: Team) -> PlanOutcome:
-                    return plan_instruction(replace(request, scene=observed, robots=live, execute=False),
-                                            model=model)[0]
-
-                execution, fixes = run.timed(Stage.EXECUTE, lambda: recover(
-                    execution, sim, scene, team, replan, force_action=request.force_action,
-                    max_rounds=request.max_execution_repairs))
-                run.update(execution_repairs=fixes)
-        finally:
-            sim.close()
-        run.update(execution=execution)
-        goals = request.goals or proposal.goals
-        if goals:
-            score = run.timed(Stage.SCORE, lambda: score_task(goals, execution.final_objects, execution.cleaned))
-            run.update(score=score)
-    return run.finish(), _calls(artefacts, log)
+        raise StageFailed(Stage.PROPOSE, f"no goal could be read from the instruction{unknown}")
 
 
-def _calls(artefacts: Artefacts, log: CallLog) -> Artefacts:
-    artefacts["calls.jsonl"] = log.to_jsonl()
-    return artefacts
+# -- filter -----------------------------------------------------------------------------------------------
+
+def _ground(job: Job, proposal: Proposal, *, scoped: bool) -> GroundedTask:
+    with failing_as(Stage.FILTER, InputError):
+        return ground_proposal(proposal, job.scene, job.team, force_action=job.request.force_action, scoped=scoped)
 
 
-def _propose(request: PlanRequest, scene: Scene, domain: Domain, model: ChatModel | None,
-             log: CallLog) -> Proposal | StageFailure:
-    if request.oracle_goals:
-        return propose_from_goals(request.goals, scene)
-    if model is None:
-        return propose_offline(request.instruction, scene)
+def _no_filtering(job: Job, grounded: GroundedTask, proposal: Proposal) -> FilteredProblem:
+    return unfiltered(job.domain, grounded)
+
+
+def _filter_by_closure(job: Job, grounded: GroundedTask, proposal: Proposal) -> FilteredProblem:
+    with failing_as(Stage.FILTER, InputError):
+        return filter_task(job.domain, grounded, mode=job.request.filtering_used.value)
+
+
+def _filter_by_model(job: Job, grounded: GroundedTask, proposal: Proposal) -> FilteredProblem:
+    if job.model is None:
+        raise StageFailed(Stage.FILTER, "shallow filtering by a model needs a model (--llm openai:MODEL)")
     from scaleplan.pipeline import prompted
 
-    return prompted.propose(model, log, request.instruction, domain, scene)
+    chosen = prompted.shallow_filter(job.model, job.log, job.request.instruction, proposal, grounded.hp, job.scene)
+    return keep_objects(job.domain, grounded, _unless_failed(chosen))
 
 
-def _filter(request: PlanRequest, domain: Domain, grounded: GroundedTask, scene: Scene, proposal: Proposal,
-            model: ChatModel | None, log: CallLog) -> FilteredProblem | StageFailure:
-    filtering = request.filtering_used
-    if filtering is Filtering.NONE:
-        return unfiltered(domain, grounded)
-    if filtering is Filtering.MODEL_SHALLOW:
-        if model is None:
-            return StageFailure(Stage.FILTER, "shallow filtering by a model needs a model (--llm openai:MODEL)")
-        from scaleplan.pipeline import prompted
-
-        chosen = prompted.shallow_filter(model, log, request.instruction, proposal, grounded.hp, scene)
-        if isinstance(chosen, StageFailure):
-            return chosen
-        return keep_objects(domain, grounded, chosen)
-    try:
-        return filter_task(domain, grounded, mode=filtering.value)
-    except InputError as exc:
-        return StageFailure(Stage.FILTER, str(exc))
+FILTERS: Mapping[Filtering, Callable[[Job, GroundedTask, Proposal], FilteredProblem]] = MappingProxyType({
+    Filtering.GRAPH: _filter_by_closure,
+    Filtering.RELEVANCE: _filter_by_closure,
+    Filtering.NONE: _no_filtering,
+    Filtering.MODEL_SHALLOW: _filter_by_model,
+})
+"""The filter stage by the request's filtering (the paper's, ours, and the ablations')."""
 
 
-def _model_subtasks(request: PlanRequest, model: ChatModel, log: CallLog, proposal: Proposal,
-                    filtered: FilteredProblem, grounded: GroundedTask, team: Team
-                    ) -> tuple[tuple[Subtask, ...], tuple[SubtaskPlan, ...]] | StageFailure:
-    from scaleplan.pipeline import prompted
+# -- decompose, allocate ----------------------------------------------------------------------------------
 
-    hp = grounded.hp
-    if request.joint_decompose_allocate:
-        return prompted.decompose_and_allocate(model, log, request.instruction, proposal, filtered, hp, team)
-    made = prompted.decompose(model, log, request.instruction, proposal, filtered, hp)
-    if isinstance(made, StageFailure):
-        return made
-    subtasks, plans = made
-    allocated = prompted.allocate(model, log, subtasks, plans, team, filtered, hp)
-    if isinstance(allocated, StageFailure):
-        return allocated
-    return subtasks, allocated
-
-
-def _model_integrate(model: ChatModel | None, log: CallLog, subtasks: tuple[Subtask, ...],
-                     plans: tuple[SubtaskPlan, ...], team: Team, grounded: GroundedTask, filtered: FilteredProblem
-                     ) -> tuple[TimedAction, ...] | StageFailure:
-    from scaleplan.pipeline import prompted
-
-    assert model is not None
-    calls = prompted.integrate(model, log, subtasks, plans, team, grounded.hp)
-    if isinstance(calls, StageFailure):
-        return calls
-    timed = ground_schedule(grounded.hp, filtered.domain, calls, plans, filtered.problem.init)
-    return StageFailure(Stage.INTEGRATE, timed) if isinstance(timed, str) else timed
-
-
-def _planner_producer(grounded: GroundedTask, solver: SubtaskSolver
-                      ) -> Callable[[Subtask, tuple[str, ...], State], tuple[GroundAction, ...] | str]:
-    hp = grounded.hp
+def _decompose_by_planner(job: Job, proposal: Proposal, grounded: GroundedTask,
+                          filtered: FilteredProblem) -> Decomposition:
+    request, hp = job.request, grounded.hp
+    # one grounding of the filtered problem serves every subtask, robot and pair (robots masked)
+    solver = SubtaskSolver(filtered.domain, filtered.problem, [hp.pddl_names[r.name] for r in job.team],
+                           planner=request.planner, timeout=request.planner_timeout)
+    with failing_as(Stage.DECOMPOSE, InputError):
+        subtasks, options = decompose_offline(grounded, proposal, filtered, job.team, planner=request.planner,
+                                              timeout=request.planner_timeout, solver=solver)
+    stuck = [f"{s.id} ({s.description}): {options[s.id].failure}" for s in subtasks if not options[s.id].plans]
+    if stuck:
+        raise StageFailed(Stage.DECOMPOSE, "no robot or pair of robots can do " + "; ".join(stuck), subtasks=subtasks)
 
     def produce(subtask: Subtask, robots: tuple[str, ...], state: State) -> tuple[GroundAction, ...] | str:
         result = solver.solve(state, [hp.pddl_names[r] for r in robots], subtask.goal)
         return result.plan if result.solved else result.message
 
-    return produce
+    return Decomposition(subtasks, {s.id: options[s.id].options() for s in subtasks}, produce)
 
 
-Producer = Callable[[Subtask, tuple[str, ...], State], tuple[GroundAction, ...] | str]
+def _decompose_by_model(job: Job, proposal: Proposal, grounded: GroundedTask,
+                        filtered: FilteredProblem) -> Decomposition:
+    from scaleplan.pipeline import prompted
+
+    model, log, instruction, hp = _model(job), job.log, job.request.instruction, grounded.hp
+    if job.request.joint_decompose_allocate:
+        made = prompted.decompose_and_allocate(model, log, instruction, proposal, filtered, hp, job.team)
+        subtasks, plans = _unless_failed(made)
+    else:
+        subtasks, unallocated = _unless_failed(prompted.decompose(model, log, instruction, proposal, filtered, hp))
+        plans = _unless_failed(prompted.allocate(model, log, subtasks, unallocated, job.team, filtered, hp))
+    by_id = {p.subtask: p for p in plans}
+    options = {s.id: (Option(by_id[s.id].robots, len(by_id[s.id].steps)),) for s in subtasks
+               if s.id in by_id and by_id[s.id].robots}
+
+    def produce(subtask: Subtask, robots: tuple[str, ...], state: State) -> tuple[GroundAction, ...] | str:
+        plan = by_id.get(subtask.id)
+        if plan is None:
+            return "the model gave no steps for it"
+        return grounded_steps(hp, filtered.domain, plan, robots, state)
+
+    return Decomposition(subtasks, options, produce, plans)
+
+
+def _allocate(parts: Decomposition, team: Team) -> Allocation:
+    with failing_as(Stage.ALLOCATE, PlanningError):
+        return allocate([AllocationTask(s.id, s.depends_on) for s in parts.subtasks], dict(parts.options),
+                        [r.name for r in team])
+
+
+# -- integrate --------------------------------------------------------------------------------------------
+
+def _merge(job: Job, parts: Decomposition, allocation: Allocation, grounded: GroundedTask,
+           filtered: FilteredProblem, *, notes: tuple[str, ...] = ()) -> Integrated:
+    """The deterministic merge; a subtask it could not place fails the stage."""
+    merged = integrate(filtered.domain, grounded.hp, parts.subtasks, allocation, filtered.problem.init, parts.produce)
+    if merged.failures:
+        raise StageFailed(Stage.INTEGRATE, "; ".join(merged.failures), notes=notes)
+    return Integrated(merged.timed, notes)
+
+
+def _merge_for_repair(job: Job, parts: Decomposition, allocation: Allocation, grounded: GroundedTask,
+                      filtered: FilteredProblem) -> Integrated:
+    """The deterministic merge of a model's sub-plans; a subtask it could not place is left to the repair."""
+    return Integrated(integrate(filtered.domain, grounded.hp, parts.subtasks, allocation, filtered.problem.init,
+                                parts.produce).timed)
+
+
+def _integrate_by_model(job: Job, parts: Decomposition, allocation: Allocation, grounded: GroundedTask,
+                        filtered: FilteredProblem) -> Integrated:
+    """The paper's combiner; the deterministic merge when the model's schedule fails its checks."""
+    from scaleplan.pipeline import prompted
+
+    try:
+        calls = _unless_failed(prompted.integrate(_model(job), job.log, parts.subtasks, parts.plans, job.team,
+                                                  grounded.hp))
+        timed = ground_schedule(grounded.hp, filtered.domain, calls, parts.plans, filtered.problem.init)
+        if isinstance(timed, str):
+            raise StageFailed(Stage.INTEGRATE, timed)
+        return Integrated(timed)
+    except StageFailed as unusable:
+        note = f"the model's integration was not usable ({unusable.message}); the subtask plans were merged " \
+               "deterministically"
+    return _merge(job, parts, allocation, grounded, filtered, notes=(note,))
+
+
+# -- validate, translate, execute -------------------------------------------------------------------------
+
+def _repair(job: Job, parts: Decomposition, timed: tuple[TimedAction, ...], grounded: GroundedTask,
+            filtered: FilteredProblem) -> Checked:
+    request = job.request
+    repaired = repair(job.domain, filtered, grounded.hp, parts.subtasks, timed, planner=request.planner,
+                      timeout=request.planner_timeout, max_repairs=request.max_repairs)
+    if not repaired.validation.valid:
+        raise StageFailed(Stage.VALIDATE, f"the plan is still invalid after repair: {repaired.validation.message}",
+                          timed_plan=repaired.timed, validation=repaired.validation, repairs=repaired.repairs)
+    return Checked(repaired.timed, repaired.validation, repaired.repairs)
+
+
+def _validate_as_written(job: Job, parts: Decomposition, timed: tuple[TimedAction, ...], grounded: GroundedTask,
+                         filtered: FilteredProblem) -> Checked:
+    return Checked(timed, validate(job.domain, grounded.hp, timed))
+
+
+def _translate(job: Job, proposal: Proposal, checked: Checked, schedule: Schedule,
+               steps: tuple[tuple[int, str, str], ...]) -> Artefacts:
+    """plan.json and plan.py; the translator re-checks skills and robots, so a schedule that slipped past
+    them is a recorded failure."""
+    request = job.request
+    about = translate.plan_context(
+        instruction=request.instruction, scene_spec=request.scene if isinstance(request.scene, str) else job.scene.name,
+        mode=request.mode.value, goals=request.goals or proposal.goals, terminal_actions=proposal.terminal_actions,
+        valid=checked.validation.valid, validation=checked.validation.message,
+        pddl_plan=[(a.time, str(a.action), a.subtask) for a in checked.timed], step_subtasks=steps)
+    with failing_as(Stage.TRANSLATE, InputError):
+        document, script = translate.translate(schedule, job.team, job.scene, force_action=request.force_action,
+                                               about=about)
+    return {"plan.json": json.dumps(document, indent=2, sort_keys=True) + "\n", "plan.py": script}
+
+
+def _execute_as_written(job: Job, sim: Simulator, schedule: Schedule) -> Executed:
+    return execute(schedule, sim, job.scene, job.team, force_action=job.request.force_action), ()
+
+
+def _execute_and_recover(job: Job, sim: Simulator, schedule: Schedule) -> Executed:
+    """Verified mode: after a failed step, observe, replan the rest from what is seen, and go on."""
+    request = job.request
+    execution, _ = _execute_as_written(job, sim, schedule)
+    if not execution.failures or request.max_execution_repairs <= 0:
+        return execution, ()
+
+    def replan(observed: Scene, live: Team) -> PlanOutcome:
+        return plan_instruction(replace(request, scene=observed, robots=live, execute=False), model=job.model)[0]
+
+    return recover(execution, sim, job.scene, job.team, replan, force_action=request.force_action,
+                   max_rounds=request.max_execution_repairs)
+
+
+STAGES: Mapping[tuple[Backend, Mode], Stages] = MappingProxyType({
+    ("offline", Mode.VERIFIED): Stages(_propose_offline, True, _decompose_by_planner, _merge, _repair,
+                                       _execute_and_recover),
+    ("offline", Mode.SCALE_PLAN): Stages(_propose_offline, True, _decompose_by_planner, _merge,
+                                         _validate_as_written, _execute_as_written),
+    ("model", Mode.VERIFIED): Stages(_propose_by_model, False, _decompose_by_model, _merge_for_repair, _repair,
+                                     _execute_and_recover),
+    ("model", Mode.SCALE_PLAN): Stages(_propose_by_model, False, _decompose_by_model, _integrate_by_model,
+                                       _validate_as_written, _execute_as_written),
+})
+"""Per backend and mode, each stage's implementation (the table in the module docstring)."""
+
+
+# -- bookkeeping ------------------------------------------------------------------------------------------
+
+class _Run:
+    """Bookkeeping of one run: stage timings, the artefacts, and the outcome built up as stages finish."""
+
+    def __init__(self, request: PlanRequest, scene: Scene, log: CallLog) -> None:
+        self.outcome = PlanOutcome(request.instruction, scene.name, request.mode)
+        self.log = log
+        self.seconds: dict[str, float] = {}
+        self.artefacts: Artefacts = {}
+
+    def stage(self, stage: Stage, work: Callable[P, T], /, *args: P.args, **kwargs: P.kwargs) -> T:
+        """``work(*args, **kwargs)``, its time added to ``stage``'s."""
+        start = time.perf_counter()
+        try:
+            return work(*args, **kwargs)
+        finally:
+            self.seconds[stage.value] = self.seconds.get(stage.value, 0.0) + time.perf_counter() - start
+
+    def record(self, **values: object) -> None:
+        self.outcome = replace(self.outcome, **values)  # type: ignore[arg-type]
+
+    def note(self, *notes: str) -> None:
+        self.record(notes=(*self.outcome.notes, *notes))
+
+    def keep(self, files: Mapping[str, str]) -> None:
+        self.artefacts.update(files)
+
+    def finish(self) -> PlanOutcome:
+        self.artefacts["calls.jsonl"] = self.log.to_jsonl()
+        model_seconds = sum(r.latency_s for r in self.log.records)
+        self.record(seconds=MappingProxyType(dict(self.seconds)), model_seconds=model_seconds,
+                    artefacts=MappingProxyType(dict(self.artefacts)))
+        return self.outcome
+
+
+@contextmanager
+def failing_as(stage: Stage, *errors: type[Exception]) -> Iterator[None]:
+    """``errors`` raised inside fail ``stage`` (the world or a model caused them, not the user's input)."""
+    try:
+        yield
+    except errors as exc:
+        raise StageFailed(stage, str(exc)) from exc
+
+
+def _unless_failed(result: T | StageFailure) -> T:
+    """The value of a model-driven stage (:mod:`scaleplan.pipeline.prompted` returns its failures)."""
+    if isinstance(result, StageFailure):
+        raise StageFailed(result.stage, result.message)
+    return result
+
+
+def _model(job: Job) -> ChatModel:
+    assert job.model is not None, "the model stages run only with a model (STAGES)"
+    return job.model
+
+
+def _job(request: PlanRequest, model: ChatModel | None) -> Job:
+    """The run's inputs; the model is made from ``request.llm`` unless given, and is None offline."""
+    scene, team, domain = _scene(request), _team(request), load_domain("household")
+    if model is None and request.llm != "offline":
+        model = make_model(request.llm, base_url=request.base_url, timeout_s=request.llm_timeout,
+                           no_cache=not request.use_cache)
+    return Job(request, scene, team, domain, model, CallLog())
+
+
+@contextmanager
+def _simulator(job: Job, given: Simulator | None) -> Iterator[Simulator]:
+    """``given``, or the request's simulator connected; closed when the run is done with it."""
+    request = job.request
+    sim = given or make_simulator(request.sim, len(job.team), thor_platform=request.thor_platform)
+    try:
+        yield sim
+    finally:
+        sim.close()
+
+
+def _scene(request: PlanRequest) -> Scene:
+    return request.scene if isinstance(request.scene, Scene) else load_scene(request.scene)
+
+
+def _team(request: PlanRequest) -> Team:
+    return request.robots if isinstance(request.robots, tuple) else parse_team(request.robots)
 
 
 def _recorded(produce: Producer, filtered: FilteredProblem, grounded: GroundedTask, artefacts: Artefacts) -> Producer:
@@ -365,17 +511,6 @@ def _recorded(produce: Producer, filtered: FilteredProblem, grounded: GroundedTa
         return produced
 
     return produce_and_keep
-
-
-def _model_producer(filtered: FilteredProblem, grounded: GroundedTask, plans: dict[str, SubtaskPlan]
-                    ) -> Callable[[Subtask, tuple[str, ...], State], tuple[GroundAction, ...] | str]:
-    def produce(subtask: Subtask, robots: tuple[str, ...], state: State) -> tuple[GroundAction, ...] | str:
-        plan = plans.get(subtask.id)
-        if plan is None:
-            return "the model gave no steps for it"
-        return grounded_steps(grounded.hp, filtered.domain, plan, robots, state)
-
-    return produce
 
 
 def make_simulator(sim: str, agents: int, *, thor_platform: str = "auto") -> Simulator:
