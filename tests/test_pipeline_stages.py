@@ -8,6 +8,7 @@ code follow from it.
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -101,6 +102,13 @@ def test_oracle_goals_replace_proposing_even_with_a_model() -> None:
 
 # -- StageFailed recording ----------------------------------------------------------------------------------
 
+def _raising(error: Exception) -> Callable[..., None]:
+    def fails(*args: object, **kwargs: object) -> None:
+        raise error
+
+    return fails
+
+
 def _bench_row(outcome: PlanOutcome, artefacts: dict[str, str]) -> Any:
     task = BenchmarkTask("t1", "kitchen", "simple", outcome.instruction, (), (), "tests", 1)
     return result_from_outcome(JobKey("t1", "verified", 0, 0, "offline"), task, outcome, artefacts)
@@ -138,10 +146,7 @@ def test_a_grounding_failure_is_a_filter_failure() -> None:
 
 
 def test_a_filtering_error_is_a_filter_failure(monkeypatch: pytest.MonkeyPatch) -> None:
-    def fails(*args: object, **kwargs: object) -> None:
-        raise InputError("the closure found no action for PutObject")
-
-    monkeypatch.setattr(run_module, "filter_task", fails)
+    monkeypatch.setattr(run_module, "filter_task", _raising(InputError("the closure found no action for PutObject")))
     outcome, artefacts = plan_instruction(PlanRequest(TASK))
     _assert_recorded(outcome, artefacts, Stage.FILTER, "the closure found no action", Cause.GROUNDING)
     assert outcome.proposal is not None and outcome.filtered is None and outcome.subtasks == ()
@@ -162,20 +167,14 @@ def test_a_decompose_failure_keeps_the_subtasks() -> None:
 
 
 def test_a_decompose_error_is_a_decompose_failure(monkeypatch: pytest.MonkeyPatch) -> None:
-    def fails(*args: object, **kwargs: object) -> None:
-        raise InputError("subtask s1 names an object the filtered problem lacks")
-
-    monkeypatch.setattr(run_module, "decompose_offline", fails)
+    monkeypatch.setattr(run_module, "decompose_offline", _raising(InputError("s1 names an object the problem lacks")))
     outcome, artefacts = plan_instruction(PlanRequest(TASK))
     _assert_recorded(outcome, artefacts, Stage.DECOMPOSE, "names an object", Cause.MISSING_PRECONDITION)
     assert outcome.subtasks == ()
 
 
 def test_an_allocation_failure_keeps_the_options(monkeypatch: pytest.MonkeyPatch) -> None:
-    def fails(*args: object, **kwargs: object) -> None:
-        raise PlanningError("no schedule fits the dependencies")
-
-    monkeypatch.setattr(run_module, "allocate", fails)
+    monkeypatch.setattr(run_module, "allocate", _raising(PlanningError("no schedule fits the dependencies")))
     outcome, artefacts = plan_instruction(PlanRequest(TASK))
     _assert_recorded(outcome, artefacts, Stage.ALLOCATE, "no schedule fits", Cause.ALLOCATION)
     assert set(outcome.subtask_options) == {s.id for s in outcome.subtasks} and outcome.allocation is None
@@ -208,10 +207,7 @@ def test_a_plan_still_invalid_after_repair_is_a_validate_failure() -> None:
 
 
 def test_a_translation_failure_keeps_the_schedule(monkeypatch: pytest.MonkeyPatch) -> None:
-    def fails(*args: object, **kwargs: object) -> None:
-        raise InputError("robot1 has no skill PutObject")
-
-    monkeypatch.setattr(translate, "translate", fails)
+    monkeypatch.setattr(translate, "translate", _raising(InputError("robot1 has no skill PutObject")))
     outcome, artefacts = plan_instruction(PlanRequest(TASK, execute=True))
     _assert_recorded(outcome, artefacts, Stage.TRANSLATE, "no skill PutObject", Cause.EXECUTION)
     assert outcome.schedule is not None and outcome.step_subtasks and "plan.json" not in artefacts
