@@ -161,18 +161,23 @@ class Decomposition:
 
 @dataclass(frozen=True)
 class Integrated:
+    """The integrate stage's time-indexed plan, and what it noted (a model's schedule it could not use)."""
+
     timed: tuple[TimedAction, ...]
     notes: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
 class Checked:
+    """The validate stage's plan (repaired, or as written), the validator's verdict on it, and the repairs."""
+
     timed: tuple[TimedAction, ...]
     validation: ValidationResult
     repairs: tuple[Repair, ...] = ()
 
 
 Executed = tuple["ExecutionResult", tuple[ExecutionRepair, ...]]
+"""The execute stage's result, and the execution repairs made on the way (verified mode)."""
 
 
 @dataclass(frozen=True)
