@@ -212,8 +212,8 @@ def _with_needs(text: str, readings: list[ClauseReading], sources: Sequence[str]
     the whole instruction is. What the knowledge explains is no longer counted as not understood."""
     readings = list(readings)
     # a clause that asked for nothing, or asked to "make" something the reader does not know ("make a sandwich")
-    # or asked for something that could not be read ("someone's spattered toothpaste on the mirror")
-    empty = [i for i, r in enumerate(readings) if not r.goals and not r.actions and (r.intent is None or lost[i])]
+    empty = [i for i, r in enumerate(readings) if not r.goals and not r.actions and
+             (r.intent is None or (r.intent == Intent.MAKE.value and lost[i]))]
     if not empty:
         return readings
     whole = len(empty) == len(readings) or not any(r.goals or r.actions for r in readings)

@@ -1,0 +1,127 @@
+"""Statements of how things are, misspellings, and the constructions read by the frame builder since the
+second corpus: each test is a sentence of ours, on a small scene written here (no data directory needed)."""
+
+from __future__ import annotations
+
+import pytest
+
+from scaleplan.reasoner import interpret
+from scaleplan.reasoner.complaints import holds_at_start
+from scaleplan.reasoner.similarity import StringSimilarity
+from scaleplan.reasoner.spelling import spelled
+from scaleplan.task import GoalEntry, GoalState
+from scaleplan.world.scene import Scene, SceneObject
+
+P = frozenset({"pickupable"})
+R = frozenset({"receptacle"})
+
+
+def living_room() -> Scene:
+    return Scene("test-living", "living_room", (
+        SceneObject("Sofa|1", "Sofa", flags=R),
+        SceneObject("CoffeeTable|1", "CoffeeTable", flags=R),
+        SceneObject("DiningTable|1", "DiningTable", flags=R),
+        SceneObject("Drawer|1", "Drawer", flags=R, openable=True),
+        SceneObject("Safe|1", "Safe", flags=R, openable=True),
+        SceneObject("Box|1", "Box", flags=P | R, openable=True, parent="CoffeeTable|1"),
+        SceneObject("Laptop|1", "Laptop", flags=P, openable=True, is_open=True, parent="Sofa|1"),
+        SceneObject("CellPhone|1", "CellPhone", flags=P, parent="DiningTable|1"),
+        SceneObject("CreditCard|1", "CreditCard", flags=P, parent="DiningTable|1"),
+        SceneObject("KeyChain|1", "KeyChain", flags=P, parent="CoffeeTable|1"),
+        SceneObject("RemoteControl|1", "RemoteControl", flags=P, parent="Sofa|1"),
+        SceneObject("Television|1", "Television"),
+        SceneObject("LightSwitch|1", "LightSwitch", is_toggled=True),
+        SceneObject("GarbageCan|1", "GarbageCan", flags=R),
+    ))
+
+
+def kitchen() -> Scene:
+    return Scene("test-kitchen", "kitchen", (
+        SceneObject("CounterTop|1", "CounterTop", flags=R),
+        SceneObject("Sink|1", "Sink", flags=R),
+        SceneObject("SinkBasin|1", "SinkBasin", flags=R, parent="Sink|1"),
+        SceneObject("Faucet|1", "Faucet"),
+        SceneObject("Cabinet|1", "Cabinet", flags=R, openable=True),
+        SceneObject("Fridge|1", "Fridge", flags=R, openable=True),
+        SceneObject("Mug|1", "Mug", flags=P | R, parent="SinkBasin|1"),
+        SceneObject("Cup|1", "Cup", flags=P | R, parent="CounterTop|1"),
+        SceneObject("Bottle|1", "Bottle", flags=P, parent="CounterTop|1"),
+        SceneObject("GarbageCan|1", "GarbageCan", flags=R),
+        SceneObject("LightSwitch|1", "LightSwitch", is_toggled=True),
+    ))
+
+
+def goals(text: str, scene: Scene) -> list[str]:
+    return [str(g) for g in interpret(text, scene, similarity=StringSimilarity()).goals]
+
+
+@pytest.mark.parametrize(("word", "right"), [("cabnet", "cabinet"), ("kettel", "kettle"), ("micowave", "microwave"),
+                                             ("Frige", "Fridge"), ("stik", "stick")])
+def test_misspelt_household_words_are_put_right(word: str, right: str) -> None:
+    assert spelled(word) == right
+
+
+@pytest.mark.parametrize("word", ["look", "book", "sink", "lamp", "mat", "zzzzzz", "x1"])
+def test_real_words_and_nonsense_stay_as_written(word: str) -> None:
+    assert spelled(word) == word
+
+
+def test_a_misspelt_instruction_is_read() -> None:
+    assert goals("can sum1 wash teh mug then stik it in the cabnet", kitchen()) == [
+        "Mug is CLEANED", "Cabinet contains Mug"]
+
+
+def test_a_state_that_already_holds_is_read_as_its_opposite_wanted() -> None:
+    # the laptop is open: a person saying so wants it shut
+    assert goals("The laptop is open.", living_room()) == ["Laptop is CLOSED"]
+    assert goals("My phone is switched off, and I'm waiting for a call.", living_room()) == ["CellPhone is ON"]
+    assert goals("That laptop shouldn't be sitting there open.", living_room()) == ["Laptop is CLOSED"]
+
+
+def test_a_place_that_already_holds_is_where_a_thing_is_not_where_it_goes() -> None:
+    # the card is on the dining table: that sentence asks nothing; the drawer is where it should go
+    text = "My credit card is just lying on the dining table. I want the credit card in the drawer."
+    assert goals(text, living_room()) == ["Drawer contains CreditCard"]
+
+
+def test_a_dirty_thing_said_to_be_so_is_to_be_cleaned() -> None:
+    assert goals("The mug has been sat dirty in the sink all day.", kitchen()) == ["Mug is CLEANED"]
+
+
+def test_holds_at_start_reads_states_and_nested_places() -> None:
+    scene = living_room()
+    assert holds_at_start(GoalEntry("Laptop", (), GoalState.OPENED), scene)
+    assert not holds_at_start(GoalEntry("Laptop", (), GoalState.CLOSED), scene)
+    assert holds_at_start(GoalEntry("CoffeeTable", ("KeyChain",)), scene)
+    assert not holds_at_start(GoalEntry("Drawer", ("KeyChain",)), scene)
+
+
+def test_lock_away_in_a_place_puts_it_there_and_closes_it() -> None:
+    assert goals("Lock my phone away in the safe.", living_room()) == ["Safe is CLOSED contains CellPhone"]
+
+
+def test_a_part_stands_for_its_whole() -> None:
+    assert goals("Shut the lid on the laptop.", living_room()) == ["Laptop is CLOSED"]
+
+
+def test_a_verbless_request_before_a_verb_is_its_own_request() -> None:
+    assert goals("The keys into a drawer please, and close it after.", living_room()) == [
+        "Drawer is CLOSED contains KeyChain"]
+
+
+def test_a_phrasal_verb_keeps_its_meaning_before_a_place_that_picks_out_the_object() -> None:
+    assert goals("Throw out the bottle on the counter.", kitchen()) == ["GarbageCan contains Bottle"]
+
+
+def test_a_thing_wanted_somewhere_is_put_there() -> None:
+    assert goals("They'll want the remote handy on the coffee table.", living_room()) == [
+        "CoffeeTable contains RemoteControl"]
+
+
+def test_kill_the_lights_switches_them_off() -> None:
+    assert goals("kill the lights pls", living_room()) == ["LightSwitch is OFF"]
+
+
+def test_the_speakers_own_state_is_no_request() -> None:
+    reading = interpret("I'm chilled to the bone.", kitchen(), similarity=StringSimilarity())
+    assert not any(g.state == GoalState.COLD for g in reading.goals)
