@@ -71,6 +71,8 @@ class Vocabulary:
     marks_first: frozenset[str]
     marks_later: frozenset[str]
     placing_and_closing: frozenset[str]
+    left_alone: frozenset[str]
+    set_up: frozenset[str]
 
 
 @cache
@@ -160,9 +162,10 @@ def _is_predicate(token: Any, sentence: Sequence[Any]) -> bool:
     if any(c.dep_ == "nsubj" for c in token.children) and any(c.dep_ in ("acomp", "oprd") and c.lower_ in
                                                               STATE_WORDS for c in token.children):
         return False  # "so it gets cold": a state said of something, part of the request before it
-    if token.lower_ in STATE_WORDS and any(c.dep_ in ("nsubj", "nsubjpass") and c.lower_ in ("i", "we")
-                                           for c in token.children):
-        return False  # "I'm chilled to the bone": how the speaker feels, not a request
+    speaker = any(c.dep_ in ("nsubj", "nsubjpass") and c.lower_ in ("i", "we") for c in token.children)
+    if speaker and (token.lower_ in STATE_WORDS or (token.tag_ in ("VBN", "JJ") and any(
+            c.dep_ in ("aux", "auxpass") and _lemma(c) == "be" for c in token.children))):
+        return False  # "I'm chilled to the bone", "I'm shattered": how the speaker feels, not a request
     pronoun_subject = any(c.dep_ in ("nsubj", "nsubjpass") and c.pos_ == "PRON" for c in token.children)
     if lemma in ("do", "finish") and pronoun_subject and \
             any(c.lower_ in vocab.marks_first | vocab.marks_later for c in token.children):
@@ -313,6 +316,9 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
     # order, negation and subordinating words are read, then left out of the words
     negated = any(t.dep_ == "neg" or t.lower_ in ("never", "dont") for t in tokens if t.head.i == predicate.i) or \
         any(t.lower_ in ("never",) for t in tokens)
+    alone = lemma in ("leave", "let") and any(t.lower_ in vocab.left_alone for t in tokens if t.i > predicate.i)
+    if alone:  # "leave the keys on the table alone": a constraint, nothing to do
+        notes.append(f"'{predicate.lower_} ... alone' read as 'do not touch'")
     for token in tokens:
         word = token.lower_
         if token.i == predicate.i:
@@ -364,6 +370,9 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
     goal_pps = [c for c in predicate.children if c.dep_ in ("prep", "prt", "advmod") and _is_goal_prep(c)]
     goal_pps += [g for c in predicate.children if c.lower_ in _IDLE_ADVERBS | {"away", "down", "up"}
                  for g in c.children if g.dep_ == "prep" and _is_goal_prep(g)]  # "lock it away in the safe"
+    goal_pps += [g for t in predicate.children if t.dep_ == "dobj" for n in (t, *t.conjuncts) for c in n.children
+                 if c.lower_ in ("away", "back") for g in c.children if g.dep_ == "prep" and _is_goal_prep(g)
+                 and g not in goal_pps]  # "clear the book and the remote away into the drawers"
     if not goal_pps and not _phrasal(predicate, lemma):  # "put the apple in the fridge" may attach the place
         # to the object; "throw out the bottle on the table" is an idiom, and the table is where the bottle is
         themes = [t for t in tokens if t.head.i == predicate.i and t.dep_ in ("dobj", "dative")]
@@ -402,6 +411,10 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
         head = token.head
         if head.dep_ not in _THEME_LABELS or head.pos_ not in ("NOUN", "PROPN", "PRON"):
             continue
+        if token.dep_ in ("relcl", "acl") and token not in predicates and wanted_at is not None and \
+                wanted_at.i in {t.i for t in token.subtree}:
+            drop.add(token.i)  # "I'd like the watch tucked into a drawer": the wish's place, not where it is
+            continue
         if token.dep_ in ("relcl", "acl") and token not in predicates:
             place = next((c for c in token.subtree if c.dep_ == "prep" and _is_goal_prep(c)), None)
             if place is not None or token.dep_ == "relcl":
@@ -437,10 +450,11 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
     has_goal_place = bool(goal_pps) and not any(_phrase([c], 0)[0] in vocab.source_prepositions for c in goal_pps
                                                 if c.lower_ in ("out", "off"))
     intent = VERBS.get(lemma)
-    if has_goal_place and (lemma in vocab.placing_verbs or (intent is None and imperative) or
-                           intent == Intent.EMPTY) and \
+    if has_goal_place and (lemma in vocab.placing_verbs | vocab.placing_and_closing or
+                           (intent is None and imperative) or intent == Intent.EMPTY) and \
             lemma not in PHRASAL_ONLY and \
-            (intent not in _OWN_PLACE or lemma in vocab.placing_and_closing) and not _phrasal(predicate, lemma):
+            (intent not in _OWN_PLACE or lemma in vocab.placing_and_closing) and \
+            (not _phrasal(predicate, lemma) or intent == Intent.EMPTY):  # "clear the books away into the drawer"
         notes.append(f"'{predicate.lower_}' with a place read as 'put'")
         verb = "put"
         if lemma in vocab.placing_and_closing:
@@ -466,8 +480,18 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
             subject.lower_ not in _SPEAKERS and goal_pps and not described:
         verb, front = "put", True  # "the cutlery goes in the drawer": put the cutlery in the drawer
         notes.append(f"'{predicate.lower_}' with the thing as its subject read as 'put'")
+    said_of = [c for c in predicate.children if c.dep_ == "nsubjpass" or  # "the potato's": the parser's possessive
+               (c.dep_ == "poss" and any(g.dep_ == "case" for g in c.children))]
+    passive = predicate.tag_ == "VBN" and bool(said_of) and not described and not front and not negated and \
+        VERBS.get(lemma) is not None and verb == predicate.lower_
+    if passive:  # "once the potato's cooked in the microwave": cook the potato in the microwave (first)
+        verb, front = lemma, True
+        drop.update(c.i for c in predicate.children if c.dep_ in ("auxpass", "aux"))
+        drop.update(g.i for c in said_of for g in c.children if g.dep_ == "case")
     drop |= _trailing_politeness(tokens, predicate)
     words = _words(tokens, drop, predicate, verb, negated)
+    if alone:
+        words, negated = ("dont", *words), True
     if front:
         words = (verb, *(w for w in words if w != verb))
     other = _words(tokens, drop | alternative, predicate, verb, negated) if ambiguous else ()
@@ -501,9 +525,24 @@ def _wanted_at(predicate: Any) -> Any:
     if not named:
         return None
     places = [c for c in (*theme.children, *predicate.children) if c.dep_ == "prep" and _is_goal_prep(c)]
-    places += [g for c in (*theme.children, *predicate.children) if c.dep_ in ("amod", "oprd", "acomp", "advmod")
+    around = [c for n in (theme, *theme.conjuncts) for c in n.children] + list(predicate.children)
+    places += [g for c in around if c.dep_ in ("amod", "oprd", "acomp", "advmod")
+               or (c.dep_ in ("acl", "relcl") and _placing(_lemma(c)))  # "the watch tucked into a drawer"
                for g in c.children if g.dep_ == "prep" and _is_goal_prep(g)]  # "the remote handy on the table"
-    return next((p for p in places if any(g.dep_ == "pobj" and g.lower_ in object_words() for g in p.children)), None)
+    return next((p for p in places if _names_a_place(p)), None)
+
+
+def _names_a_place(prep: Any) -> bool:
+    """"on the table", "into one of the drawers": the preposition's object is a thing of the house."""
+    for g in prep.children:
+        if g.dep_ != "pobj":
+            continue
+        if g.lower_ in object_words() or g.lower_.rstrip("s") in object_words():
+            return True
+        if g.lower_ in ("one", "any", "either", "each") and any(
+                o.dep_ == "pobj" and o.lower_.rstrip("s") in object_words() for p in g.children for o in p.children):
+            return True
+    return False
 
 
 def _describes(predicate: Any, subject: Any, negated: bool) -> bool:

@@ -12,6 +12,7 @@
 
 from __future__ import annotations
 
+import re
 from collections import Counter
 from collections.abc import Sequence
 from dataclasses import replace
@@ -33,6 +34,7 @@ from scaleplan.reasoner.discourse import (
 )
 from scaleplan.reasoner.frames import Frame, read_frames
 from scaleplan.reasoner.frames import verb_similarity as _verb_similarity
+from scaleplan.reasoner.frames import vocabulary as frame_words
 from scaleplan.reasoner.goal_actions import actions_for_goals, present_types
 from scaleplan.reasoner.lexicon import (
     DESTINATION_WORDS,
@@ -121,10 +123,15 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
         reading, lost, said = _read_clause(raw_clause, len(readings), reader, present, context)
         if raw_clause.described and isinstance(scene_types, Scene):
             reading = as_complaint(reading, raw_clause.tokens, scene_types, said)
+            if lost and not reading.goals:  # a statement that could not be read asked for nothing either
+                said.append(f"'{' '.join(raw_clause.tokens)}' read as how things are: "
+                            f"not understood ({'; '.join(lost)}), nothing asked")
+                lost = []
         notes += said
         readings.append(reading)
         lost_by_clause.append(lost)
     readings = _left_out(raw, readings, reader, notes)
+    readings = [_set_up(r, c.tokens, present, notes) for r, c in zip(readings, raw, strict=True)]
     readings = _with_needs(text, readings, [c.source for c in raw], lost_by_clause, scene_types, present, notes)
     ungrounded = [w for lost in lost_by_clause for w in lost]
     readings = [_with_clearing(r, i, context, scene_types) for i, r in enumerate(readings)]
@@ -257,6 +264,24 @@ def _last_state_wins(goals: Sequence[GoalEntry], notes: list[str]) -> tuple[Goal
             notes.append(f"'{g}' is a step: a later request leaves it {goal.state.value if goal.state else ''}")
         out = [g for g in out if g not in earlier] + [goal]
     return tuple(out)
+
+
+def _set_up(reading: ClauseReading, tokens: Sequence[str], present: frozenset[str],
+            notes: list[str]) -> ClauseReading:
+    """"Set the laptop up on the sofa", "get the laptop ready for my call": a device set up is switched on
+    (the devices are ``set_up`` in ``reasoner/data/frames.yaml``); fetching it is not the point."""
+    said = " ".join(tokens)
+    if not (re.search(r"\bset\b(?: \w+){0,4} up\b|\bsetup\b", said) or re.search(r"\bready\b", said)):
+        return reading
+    devices = frame_words().set_up
+    named = [t for g in reading.goals for t in (g.name, *g.contains) if t.lower() in devices and t in present]
+    if not named:
+        return reading
+    goals = [g for g in reading.goals if not (g.state == GoalState.PICKED and g.name in named)]
+    goals += [GoalEntry(t, (), GoalState.ON) for t in dict.fromkeys(named)
+              if GoalEntry(t, (), GoalState.ON) not in goals]
+    notes.append(f"setting up {', '.join(dict.fromkeys(named))} read as switching it on")
+    return replace(reading, goals=tuple(goals), actions=actions_for_goals(goals, present))
 
 
 def _closed_with_contents(goals: Sequence[GoalEntry]) -> tuple[GoalEntry, ...]:

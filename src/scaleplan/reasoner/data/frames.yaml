@@ -4,7 +4,8 @@
 # Verbs that wrap the real request ("I want you to ...", "could you try to ..."): when they govern
 # another verb, that verb is the request; on their own ("I want tea") they are a wish.
 wrappers: [ensure, want, need, like, love, wish, try, help, mind, remember, forget, ask, tell, let, go, come, hope,
-           prefer, expect, plan, intend, would, should, able, manage, bother, start, begin, continue, keep on]
+           prefer, expect, plan, intend, would, should, able, manage, bother, start, begin, continue, keep on, get,
+           have, rather]
 
 # Light verbs: "give the mug a scrub", "have a go at the dishes", "do a wipe of the counter",
 # "take a knife to the bread". With an action noun as object they mean that action.
@@ -61,7 +62,13 @@ placing_verbs: [drop, throw, toss, chuck, pop, stick, shove, slip, tuck, bung, p
                 prop, plant, settle]
 
 # Placing verbs that also shut the place: "lock my phone away in the safe" (put it in, close the safe).
-placing_and_closing: [lock, seal]
+placing_and_closing: [lock, seal, shut]
+
+# "leave the keys alone", "let it be": words after leave/let that make it a constraint, not a request.
+left_alone: [alone, untouched, be]
+
+# Devices that a person "sets up" or "gets ready" by switching them on ("set the laptop up on the desk").
+set_up: [Laptop, Television, Desktop, CellPhone]
 
 # Verbs whose subject is the thing placed: "the cutlery goes in the drawer", "it lives on the sofa".
 subject_placing: [go, belong, live, sit, stay, stand, rest, lie, end]

@@ -1317,7 +1317,7 @@ needs:
       strong: [where are my, where's my, where is my, where have my, where did i put my, where the heck, where on earth,
                can't find my, cannot find my, can never find, lost my, misplaced my, find my, looking for my,
                can't leave without my, cannot leave without my, won't leave without my, not without my,
-               bring me my, fetch my, grab my, need my, hand me my]
+               bring me my, fetch my, hand me my]
       weak: [where, lost, misplaced]
     examples:
       - has anyone seen my glasses
