@@ -78,6 +78,7 @@ class RawClause:
     parallel_marked: bool = False  # "... at the same time" inside the clause
     source: str = ""  # the words as written (for matching household knowledge)
     described: bool = False  # a statement of how things are ("my phone's switched off"), not a request
+    aside: bool = False  # the speaker talking about themselves ("I've hated them for years")
 
 
 def tokenize(text: str) -> tuple[str, ...]:

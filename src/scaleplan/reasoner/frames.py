@@ -113,6 +113,7 @@ class Frame:
     source: str = ""  # the request's words as written
     described: bool = False  # says how things are ("the mug's been sat in the sink all day"), asks nothing
     then: tuple[str, ...] = ()  # a request the verb brings with it ("lock it away in the safe": close the safe)
+    aside: bool = False  # the speaker talking about themselves ("I've hated them for years"), no request
 
 
 def known_verb(word: str) -> bool:
@@ -160,8 +161,10 @@ def _is_predicate(token: Any, sentence: Sequence[Any]) -> bool:
                                        _lemma(c) != "be" for c in token.children):
         return False  # "I want you to put ...": the wrapped verb is the request
     if any(c.dep_ == "nsubj" for c in token.children) and any(c.dep_ in ("acomp", "oprd") and c.lower_ in
-                                                              STATE_WORDS for c in token.children):
-        return False  # "so it gets cold": a state said of something, part of the request before it
+                                                              STATE_WORDS for c in token.children) and \
+            not (token.dep_ == "conj" and any(c.lower_ in ("then", "next", "finally") for c in token.children)):
+        return False  # "so it gets cold": a state said of something, part of the request before it; but "and
+        # then the box gets closed" is a request of its own
     speaker = any(c.dep_ in ("nsubj", "nsubjpass") and c.lower_ in ("i", "we") for c in token.children)
     if speaker and (token.lower_ in STATE_WORDS or (token.tag_ in ("VBN", "JJ") and any(
             c.dep_ in ("aux", "auxpass") and _lemma(c) == "be" for c in token.children))):
@@ -229,6 +232,7 @@ def _subtree(token: Any) -> list[Any]:
     return list(token.subtree)
 
 
+_THEM_THINGS = re.compile(r"\bthem (\w+s)\b", re.I)
 _WORD = re.compile(r"[A-Za-z0-9&']+(?:-[A-Za-z]+)*")
 
 
@@ -237,6 +241,7 @@ def normalise(text: str) -> str:
     lappy pls", "stik it in the cabnet"); a hyphenated word is looked up whole ("a once-over"), then
     word by word."""
     informal = vocabulary().informal
+    text = _THEM_THINGS.sub(r"those \1", text)  # "smash one of them vases": dialect "them" for "those"
 
     def word(m: re.Match[str]) -> str:
         said = m.group(0)
@@ -259,6 +264,12 @@ def read_frames(text: str, similar_verb: Callable[[str], str | None] | None = No
         predicates = [t for t in sentence if _is_predicate(t, sentence)]
         if not predicates:
             words = tuple(w for t in sentence for w in tokenize(t.text) if w not in (",", "."))
+            better = _better_place(sentence)
+            if better:  # "the drawer would be a better home for it": put it in the drawer
+                frames.append(Frame(better, Link.START if not frames else Link.UNORDERED,
+                                    notes=(f"'{' '.join(words)}' read as '{' '.join(better)}'",),
+                                    source="".join(t.text_with_ws for t in sentence).strip()))
+                continue
             if words:
                 root = next((t for t in sentence if t.dep_ == "ROOT"), None)
                 subject = next((c for c in root.children if c.dep_ == "nsubj"), None) if root is not None else None
@@ -287,6 +298,29 @@ def read_frames(text: str, similar_verb: Callable[[str], str | None] | None = No
             if frame.then:
                 frames.append(Frame(frame.then, Link.SEQUENTIAL, source=frame.source))
     return frames
+
+
+#: "... would be better/safer/a good home": a place said to suit a thing better.
+_BETTER = frozenset({"better", "safer", "best", "nicer", "tidier", "good", "home", "place", "spot", "somewhere"})
+
+
+def _better_place(sentence: Sequence[Any]) -> tuple[str, ...]:
+    """"The drawer would be a better home for it", "somewhere up on a shelf would be safer": a placement."""
+    root = next((t for t in sentence if t.dep_ == "ROOT"), None)
+    if root is None or _lemma(root) != "be" or not any(c.tag_ == "MD" and c.lower_ in ("would", "'d", "might")
+                                                       for c in root.children):
+        return ()
+    said = [t for t in root.subtree if t.dep_ in ("attr", "acomp", "amod") and t.lower_ in _BETTER]
+    place = [t for t in sentence if t.i < root.i and t.pos_ in ("NOUN", "PROPN") and t.lower_ in object_words()]
+    if not said or not place:
+        return ()
+    thing = next((c for t in said for p in t.children if p.dep_ == "prep" and p.lower_ == "for"
+                  for c in p.children if c.dep_ == "pobj"), None)
+    thing_words = [w for t in thing.subtree for w in tokenize(t.text)] if thing is not None else ["it"]
+    where = [w for t in sentence if t.i < root.i and t.lower_ not in ("somewhere", "up", "down", "over")
+             and t.dep_ != "aux" for w in tokenize(t.text)]
+    preposition = [] if where and where[0] in vocabulary().goal_prepositions else ["in"]
+    return ("put", *thing_words, *preposition, *where)
 
 
 def _verbless_lead(sentence: Sequence[Any], first: Any) -> list[Any]:
@@ -445,6 +479,16 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
         if theme is not None and first.i < goal_pps[-1].i:
             alternative = {t.i for t in first.subtree}
             ambiguous = _locative(theme, first)
+    # "smash the vase on the shelf", "slice the bread on the board": a verb that puts nothing anywhere; its place
+    # is where the thing is
+    if VERBS.get(lemma) in _NO_PLACE and not _phrasal(predicate, lemma) and lemma not in vocab.placing_and_closing:
+        theme = next((c for c in predicate.children if c.dep_ in ("dobj", "nsubjpass")), None)
+        for place in [g for g in goal_pps if g.head.i == predicate.i and g.lower_ in ("on", "in", "by", "near",
+                                                                                   "beside", "next", "under")]:
+            if theme is not None:
+                drop.update(t.i for t in place.subtree)
+                locatives.append(_locative(theme, place))
+            goal_pps = [g for g in goal_pps if g.i != place.i]
     # what the verb means here
     then: tuple[str, ...] = ()
     has_goal_place = bool(goal_pps) and not any(_phrase([c], 0)[0] in vocab.source_prepositions for c in goal_pps
@@ -490,6 +534,10 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
         drop.update(g.i for c in said_of for g in c.children if g.dep_ == "case")
     drop |= _trailing_politeness(tokens, predicate)
     words = _words(tokens, drop, predicate, verb, negated)
+    aside = subject is not None and subject.lower_ in ("i", "we") and intent is None and not front and \
+        lemma not in vocab.wrappers | vocab.light_verbs and verb == predicate.lower_
+    while len(words) > 1 and words[-1] in ("and", "but", "or", "then", ",", ";"):
+        words = words[:-1]  # "switch the TV on and, while ...": the "and" joins the next request
     if alone:
         words, negated = ("dont", *words), True
     if front:
@@ -498,13 +546,15 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
     source = "".join(t.text_with_ws for t in sorted(tokens, key=lambda t: t.i)).strip()
     return Frame(words, Link.SEQUENTIAL if waits else Link.UNORDERED, negated=negated, predicate=verb, source=source,
                  locatives=tuple(locatives), notes=tuple(notes), alternative=other, ambiguous=ambiguous,
-                 condition=condition, described=described, then=then)
+                 condition=condition, described=described, then=then, aside=aside)
 
 
 #: Intents whose place belongs to the request as it is ("heat the soup in the pan", "close the lid on ..."): a
 #: place with them is not a placement.
 _OWN_PLACE = frozenset({Intent.PUT, Intent.TRASH, Intent.CHILL, Intent.HEAT, Intent.COOK, Intent.TOAST, Intent.FILL,
                         Intent.WASH, Intent.SLICE, Intent.SWITCH_ON, Intent.SWITCH_OFF, Intent.OPEN, Intent.CLOSE})
+#: Intents that move nothing: a place said with them is where the thing is.
+_NO_PLACE = frozenset({Intent.BREAK, Intent.SLICE, Intent.OPEN, Intent.CLOSE, Intent.SWITCH_ON, Intent.SWITCH_OFF})
 #: Subjects that are the speaker or the helper: their clauses are requests or wishes, not how things are.
 _SPEAKERS = frozenset({"i", "we", "you", "u", "ya", "someone", "somebody", "anyone", "anybody", "everyone", "one"})
 #: "I think my phone's off": verbs of opinion whose clause still says how things are.

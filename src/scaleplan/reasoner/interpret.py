@@ -121,12 +121,7 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
     lost_by_clause: list[list[str]] = []
     for raw_clause in raw:
         reading, lost, said = _read_clause(raw_clause, len(readings), reader, present, context)
-        if raw_clause.described and isinstance(scene_types, Scene):
-            reading = as_complaint(reading, raw_clause.tokens, scene_types, said)
-            if lost and not reading.goals:  # a statement that could not be read asked for nothing either
-                said.append(f"'{' '.join(raw_clause.tokens)}' read as how things are: "
-                            f"not understood ({'; '.join(lost)}), nothing asked")
-                lost = []
+        reading, lost = _as_said(raw_clause, reading, lost, said, scene_types)
         notes += said
         readings.append(reading)
         lost_by_clause.append(lost)
@@ -207,7 +202,8 @@ def _clauses(frames: Sequence[Frame]) -> list[RawClause]:
             link = frame.link if k == 0 else piece.link
             out.append(RawClause(piece.tokens, Link.START if not out else
                                  (Link.UNORDERED if link == Link.START else link),
-                                 frame.parallel or piece.parallel_marked, frame.source, frame.described))
+                                 frame.parallel or piece.parallel_marked, frame.source, frame.described,
+                                 frame.aside))
     return out
 
 
@@ -264,6 +260,22 @@ def _last_state_wins(goals: Sequence[GoalEntry], notes: list[str]) -> tuple[Goal
             notes.append(f"'{g}' is a step: a later request leaves it {goal.state.value if goal.state else ''}")
         out = [g for g in out if g not in earlier] + [goal]
     return tuple(out)
+
+
+def _as_said(clause: RawClause, reading: ClauseReading, lost: list[str], notes: list[str],
+             scene_types: Sequence[str] | Scene) -> tuple[ClauseReading, list[str]]:
+    """A clause that tells how things are (``complaints``) or that is the speaker talking about themselves:
+    what it could not read is no part of a request."""
+    words = " ".join(clause.tokens)
+    if clause.described and isinstance(scene_types, Scene):
+        reading = as_complaint(reading, clause.tokens, scene_types, notes)
+        if lost and not reading.goals:
+            notes.append(f"'{words}' read as how things are: not understood ({'; '.join(lost)}), nothing asked")
+            return reading, []
+    if clause.aside and lost and not reading.goals and not reading.actions:
+        notes.append(f"'{words}' read as the speaker talking about themselves")
+        return reading, []
+    return reading, lost
 
 
 def _set_up(reading: ClauseReading, tokens: Sequence[str], present: frozenset[str],

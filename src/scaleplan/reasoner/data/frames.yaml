@@ -96,6 +96,9 @@ politeness: [would, could, will, can, you, please, thanks, thank, cheers, ta, fo
 # Informal spellings and text-speak, as ordinary English words (applied word by word before parsing).
 informal:
   u: you
+  ive: I've
+  im: I'm
+  id: I'd
   # hyphenated nouns for an action, read whole ("give the mirror a once-over")
   once-over: wipe
   going-over: clean

@@ -394,7 +394,8 @@ needs:
   cold_drink:
     description: a cold drink
     cues:
-      strong: [cold drink, cool drink, something cold to drink, iced, chilled drink, cold water, ice cold]
+      strong: [cold drink, cool drink, something cold to drink, iced, chilled drink, cold water, ice cold, cold glass,
+               glass of cold, chilled glass, cold one, cold cup of]
       weak: [cold, chilled, refreshing, drink]
     examples:
       - I'd love something cold to drink

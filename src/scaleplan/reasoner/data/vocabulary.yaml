@@ -138,7 +138,8 @@ fillers: [the, a, an, please, kindly, can, could, would, you, robot, robots, i, 
           same, time, with, using, use, by, for, it's, its, room, kitchen, living, bedroom, bathroom, area, house, home,
           re, ve, ll, m, d, s, t, today, tonight, soon, already, still, really, right, afterwards,
           day, days, week, weeks, hour, hours, minute, minutes, morning, evening, afternoon, ago, yesterday,
-          tomorrow, weekend, ages, rather, instead, was, were, am]
+          tomorrow, weekend, ages, rather, instead, was, were, am, year, years, month, months,
+          lol, haha, ok, okay]
 # Adjectives that do not change the object type.
 adjectives: [red, green, yellow, blue, white, black, brown, orange, purple, pink, grey, gray, silver, golden, big,
              small, large, little, tiny, huge, new, old, dirty, clean, fresh, ripe, raw, whole, entire, nearby, nearest,
