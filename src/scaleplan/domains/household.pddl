@@ -98,14 +98,14 @@
     :effect (and (in ?o ?p) (handempty ?r1) (handempty ?r2) (not (holding ?r1 ?o)) (not (holding ?r2 ?o))
                  (not (held ?o)) (not (joint ?o))))
 
-  (:action drophandobject
+  (:action drophandobject   ; never an instrument: a knife goes back on a surface, not to the floor
     :parameters (?r - robot ?o - item ?f - item)
-    :precondition (and (can-drophandobject ?r) (holding ?r ?o) (not (joint ?o)) (floor ?f))
+    :precondition (and (can-drophandobject ?r) (holding ?r ?o) (not (joint ?o)) (floor ?f) (not (slicer ?o)))
     :effect (and (in ?o ?f) (handempty ?r) (not (holding ?r ?o)) (not (held ?o))))
 
   (:action throwobject
     :parameters (?r - robot ?o - item ?f - item)
-    :precondition (and (can-throwobject ?r) (holding ?r ?o) (not (joint ?o)) (floor ?f))
+    :precondition (and (can-throwobject ?r) (holding ?r ?o) (not (joint ?o)) (floor ?f) (not (slicer ?o)))
     :effect (and (in ?o ?f) (handempty ?r) (not (holding ?r ?o)) (not (held ?o))))
 
   ; ============================== single-slot receptacles ==============================
