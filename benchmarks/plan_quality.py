@@ -9,9 +9,10 @@ plan is measured as written. Rows:
 - plan.py replays: the generated script, run against a ThorSim-backed ``ai2thor`` Controller
   (:mod:`scaleplan.sim.thorsim.controller`), succeeds and fails at exactly the steps ``--execute`` did;
 - plan.py for built-in scenes that says it cannot run on real AI2-THOR;
-- plans that leave something on or open that was off or closed at the start and no goal asks for;
+- plans that leave something on or open that was off or closed at the start and neither the task's goals nor
+  the instruction's reading asks for;
 - plans acting inside a closed receptacle (a primitive on an object enclosed in a closed Fridge, Drawer, ...);
-- plans that put an instrument (Knife, ButterKnife) on the floor (DropHandObject);
+- plans that put an instrument (Knife, ButterKnife) on the floor (DropHandObject), or end with one in a hand;
 - robots used, plans using more than one robot among those with several subtasks, mean makespan, idle
   robot-steps (team size x makespan - steps), and makespan / bound, the bound being the longest subtask on its
   fastest robot or coalition (``PlanOutcome.subtask_options``; see :func:`lower_bound`);
@@ -111,7 +112,8 @@ class Watch:
 
 
 def left_on_or_open(scene: Scene, final: Iterable[Mapping[str, Any]], goals: Iterable[Any]) -> list[str]:
-    wanted = {(str(getattr(g, "name", "")).lower(), str(getattr(g, "state", "") or "")) for g in goals}
+    wanted = {(str(getattr(g, "name", "")).lower(), str(getattr(getattr(g, "state", None), "value", "")))
+              for g in goals}
     start = {o.object_id: o for o in scene.objects}
     found = []
     for o in final:
@@ -177,7 +179,7 @@ def main() -> None:
     parser.add_argument("--limit", type=int, help="at most N MAT2-THOR-R tasks")
     options = parser.parse_args()
     n = {k: 0 for k in ("cases", "plans", "valid_fail", "replay_ok", "replay_n", "builtin_refuse", "builtin",
-                        "left", "inside", "floor", "multi", "multi_n", "faults", "without", "with")}
+                        "left", "inside", "floor", "knife_held", "multi", "multi_n", "faults", "without", "with")}
     robots_used: list[int] = []
     makespans: list[int] = []
     idle: list[int] = []
@@ -200,11 +202,14 @@ def main() -> None:
         if not case.scene.name.startswith("FloorPlan"):
             n["builtin"] += 1
             n["builtin_refuse"] += "cannot run on real AI2-THOR" in artefacts.get("plan.py", "")
-        n["left"] += bool(left_on_or_open(case.scene, outcome.execution.final_objects, case.goals or (
-            outcome.proposal.goals if outcome.proposal is not None else ())))
+        # wanted on or open: what the task's goals or the instruction's reading ask for
+        n["left"] += bool(left_on_or_open(case.scene, outcome.execution.final_objects, (*case.goals, *(
+            outcome.proposal.goals if outcome.proposal is not None else ()))))
         n["inside"] += bool(watch.inside_closed)
         n["floor"] += any(s.skill == "DropHandObject" and s.args and s.args[0].split("|")[0] in SLICERS
                           for s in steps)
+        n["knife_held"] += any(o.get("isPickedUp") and str(o.get("objectType")) in SLICERS
+                               for o in outcome.execution.final_objects)
         used = len({s.robot for s in steps})
         robots_used.append(used)
         makespans.append(outcome.schedule.makespan)
@@ -235,6 +240,7 @@ def main() -> None:
         ("plans leaving something on or open", str(n["left"])),
         ("plans acting inside a closed receptacle", str(n["inside"])),
         ("plans putting a knife on the floor", str(n["floor"])),
+        ("plans ending with a knife in a robot's hand", str(n["knife_held"])),
         ("robots used per plan (mean)", mean(robots_used)),
         ("plans with several subtasks using >1 robot", f"{n['multi']}/{n['multi_n']}"),
         ("makespan (mean)", mean(makespans)),

@@ -58,6 +58,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         "verified's default), none, or model-shallow (needs a model)")
     parser.add_argument("--planner", choices=sorted(PLANNERS), default="builtin",
                         help="planner for subtasks and repairs (default: builtin)")
+    parser.add_argument("--tidy", action=argparse.BooleanOptionalAction, default=None,
+                        help="tidy up after the task: switch off devices the plan switched on, close what it opened, "
+                             "put instruments back, unless the instruction wants them so (default: on in verified "
+                             "mode, off in scale-plan)")
     parser.add_argument("--execute", action="store_true", help="run the plan in the simulator and report the result")
     parser.add_argument("--sim", choices=["thorsim", "thor"], default="thorsim",
                         help="thorsim (default, our emulator) or thor (real AI2-THOR, needs scaleplan[thor])")
@@ -112,6 +116,7 @@ def run(args: argparse.Namespace) -> int:
         use_cache=not args.no_cache,
         llm_timeout=args.llm_timeout,
         filtering=Filtering(args.filtering) if args.filtering else None,
+        tidy=args.tidy,
     )
     outcome, _ = plan_instruction(request)
     return report(outcome, args.out, as_json=args.json, allow_partial=args.allow_partial)

@@ -133,6 +133,14 @@ class ExecutionRepair:
 
 
 @dataclass(frozen=True)
+class TidyUp:
+    """What the tidy-up stage did (:mod:`scaleplan.pipeline.tidy`): loose ends tidied, and those left, with why."""
+
+    done: tuple[str, ...] = ()
+    left: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
 class StageFailure:
     stage: Stage
     message: str
@@ -155,6 +163,8 @@ class PlanOutcome:
     timed_plan: tuple[TimedAction, ...] = ()
     validation: ValidationResult | None = None
     repairs: tuple[Repair, ...] = ()
+    tidy: TidyUp | None = None
+    """What tidying up did; None when it was off (``--no-tidy``, or ``scale-plan`` mode by default)."""
     schedule: Schedule | None = None
     execution: ExecutionResult | None = None
     score: TaskScore | None = None

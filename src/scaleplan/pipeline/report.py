@@ -50,6 +50,7 @@ def outcome_json(outcome: PlanOutcome) -> dict[str, Any]:
             "valid": outcome.validation.valid, "message": outcome.validation.message},
         "repairs": [{"subtask": r.subtask, "failure": r.failure, "inserted": [str(a) for a in r.inserted],
                      "removed": [str(a) for a in r.removed]} for r in outcome.repairs],
+        "tidy": None if outcome.tidy is None else {"done": list(outcome.tidy.done), "left": list(outcome.tidy.left)},
         "schedule": [] if outcome.schedule is None else [
             {"time": s.time, "robot": s.robot, "skill": s.skill, "args": list(s.args)} for s in outcome.schedule.steps],
         "makespan": None if outcome.schedule is None else outcome.schedule.makespan,
@@ -125,6 +126,11 @@ def render_outcome(console: Console, outcome: PlanOutcome) -> None:
             console.print("  inserted: " + m(", ".join(str(a) for a in fix.inserted), LONG), style="dim")
         if fix.removed:
             console.print("  removed: " + m(", ".join(str(a) for a in fix.removed), LONG), style="dim")
+    if outcome.tidy is not None and (outcome.tidy.done or outcome.tidy.left):
+        done = m("; ".join(outcome.tidy.done), LONG) or "nothing"
+        console.print(f"tidy-up: {done}")
+        for left in outcome.tidy.left:
+            console.print(f"  [yellow]not tidied: {m(left)}[/yellow]")
     if outcome.validation is not None:
         style = "green" if outcome.validation.valid else "red"
         console.print(f"[{style}]validation: {m(outcome.validation.message)}[/{style}]")

@@ -59,6 +59,17 @@ class PlanRequest:
     max_execution_repairs: int = 2  # verified mode: replans after a failed executed step
     oracle_goals: bool = False  # reference "oracle-goals": ``goals`` go straight to filtering and planning
     allow_partial: bool = False  # a partly understood instruction counts as a success
+    tidy: bool | None = None  # tidy-up goals after the task's (pipeline.tidy); None: on in verified mode only
+
+    @property
+    def tidy_used(self) -> bool:
+        """Whether the plan is tidied up: ``tidy`` when given, else on for ``verified``, off for ``scale-plan``
+        (the paper's method as published).
+
+        >>> PlanRequest("x").tidy_used, PlanRequest("x", mode=Mode.SCALE_PLAN).tidy_used
+        (True, False)
+        """
+        return self.mode is Mode.VERIFIED if self.tidy is None else self.tidy
 
     @property
     def filtering_used(self) -> Filtering:

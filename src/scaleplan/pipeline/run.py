@@ -46,6 +46,7 @@ from scaleplan.pipeline.relevance import GroundedTask, filter_task, ground_propo
 from scaleplan.pipeline.repair import repair, validate
 from scaleplan.pipeline.request import Filtering, PlanRequest
 from scaleplan.pipeline.subplans import State, SubtaskSolver, restricted_problem
+from scaleplan.pipeline.tidy import tidy_up
 from scaleplan.planners.fast_downward import sas_plan_text
 from scaleplan.planners.grounding import GroundAction
 from scaleplan.robots import Team, parse_team
@@ -217,6 +218,13 @@ def _plan_instruction(request: PlanRequest, model: ChatModel | None, simulator: 
         run.update(repairs=repaired.repairs)
     else:
         validation = run.timed(Stage.VALIDATE, lambda: validate(domain, hp, timed_plan))
+    if request.tidy_used and validation.valid:
+        timed_plan, tidied = run.timed(Stage.VALIDATE, lambda: tidy_up(
+            domain, hp, timed_plan, (*request.goals, *proposal.goals), planner=request.planner,
+            timeout=request.planner_timeout))
+        run.update(tidy=tidied)
+        if tidied.done:
+            validation = validate(domain, hp, timed_plan)
     run.update(timed_plan=timed_plan, validation=validation)
     if request.mode is Mode.VERIFIED and not validation.valid:
         return run.fail(Stage.VALIDATE, f"the plan is still invalid after repair: {validation.message}"), \

@@ -1,0 +1,201 @@
+"""Tidy up (issue 11): after the task's own goals, leave nothing running, open, or in a robot's hand.
+
+A person who fills a mug turns the tap off again, closes the fridge after putting the apple in, and puts the
+knife back on the counter. The task's goals do not say so, so a planner that only reaches them leaves the tap
+running. This stage looks at the state the validated plan reaches and finds three kinds of loose end:
+
+========================  ==========================================  ==========================
+loose end                 found when                                  clean-up goal
+========================  ==========================================  ==========================
+a device left running     on at the end, off at the start             ``(not (toggled d))``
+a receptacle left open    open at the end, closed at the start        ``(not (opened r))``
+an instrument in a hand   a slicer held at the end, not at the start  ``(in knife place)``
+========================  ==========================================  ==========================
+
+unless the task wants it so: a goal literal of the problem (``(toggled faucet_1)``, ``(held knife_1)``) or a
+goal entry asking for that type ON or OPENED ("leave the fridge open" reads as *Fridge is OPENED*) keeps it
+as it is. The instrument goes back where it came from when that is an open surface, else on a counter.
+
+Each loose end is planned for by one robot (the planner, on a problem cut down to that robot and the objects
+the clean-up names, from the state the plan reaches) and placed as early as it can go: after the last action
+that names the object (so nothing still needs the device on or the door open), when the robot is free, and at
+no time index where another robot acts on the same objects. The robot that can start soonest does it; an
+instrument is put down by the robot holding it. The merged plan is validated after each clean-up; one that
+breaks the plan or its goals is tried at the very end, and left out (and said so) if it still does. Tidying
+therefore never undoes a goal: the validator checks the task's goal after every clean-up.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from scaleplan.domains import household
+from scaleplan.domains.household import HouseholdProblem
+from scaleplan.pddl.model import Atom, Domain, Literal, Problem
+from scaleplan.pipeline.integrate import robot_objects
+from scaleplan.pipeline.navigation import last_places, place_navigation
+from scaleplan.pipeline.outcome import TidyUp, TimedAction
+from scaleplan.pipeline.repair import validate
+from scaleplan.planners.grounding import GroundAction
+from scaleplan.planners.registry import PLANNERS
+from scaleplan.task import GoalEntry, GoalState
+from scaleplan.world.knowledge import base_type
+
+TIDY_SUBTASK = "tidy"
+#: Where an instrument goes when the place it came from is not an open surface, in order of preference.
+SURFACES = ("CounterTop", "DiningTable", "SideTable", "Desk", "Shelf")
+
+
+@dataclass(frozen=True)
+class LooseEnd:
+    """One thing the plan leaves as a person would not: what it is, the goal that tidies it, in words."""
+
+    target: str
+    goal: tuple[Literal, ...]
+    words: str
+    holder: str | None = None
+    """The robot that must do it (it holds the instrument), or None: any robot with the skills."""
+
+
+def _wanted_types(entries: Sequence[GoalEntry], state: GoalState) -> frozenset[str]:
+    return frozenset(base_type(e.name).lower() for e in entries if e.state is state)
+
+
+def loose_ends(hp: HouseholdProblem, final: frozenset[Atom], entries: Sequence[GoalEntry] = ()) -> tuple[LooseEnd, ...]:
+    """What the plan leaves running, open or in a hand that the task does not want so (module docstring).
+
+    >>> from scaleplan.robots import DEFAULT_TEAM
+    >>> from scaleplan.world.scene import Scene, SceneObject
+    >>> scene = Scene("demo", "kitchen", (SceneObject("Fridge|1", "Fridge", openable=True),
+    ...                                   SceneObject("Faucet|1", "Faucet", toggleable=True)))
+    >>> hp = household.problem_from_scene(scene, DEFAULT_TEAM)
+    >>> final = hp.problem.init | {Atom("opened", ("fridge_1",)), Atom("toggled", ("faucet_1",))}
+    >>> [end.words for end in loose_ends(hp, final)]
+    ['switch the Faucet off', 'close the Fridge']
+    >>> [end.words for end in loose_ends(hp, final, [GoalEntry("Fridge", (), GoalState.OPENED)])]
+    ['switch the Faucet off']
+    """
+    start = hp.problem.init
+    wanted = {lit.atom for lit in hp.problem.goal if lit.positive}
+    on_types = _wanted_types(entries, GoalState.ON)
+    open_types = _wanted_types(entries, GoalState.OPENED)
+    held_types = _wanted_types(entries, GoalState.PICKED)
+
+    def kept(atom: Atom, types: frozenset[str]) -> bool:
+        return atom in wanted or base_type(hp.type_of(atom.args[-1])).lower() in types
+
+    found: list[LooseEnd] = []
+    for atom in sorted(final - start):
+        name = atom.args[-1]
+        if atom.predicate == "toggled" and not kept(atom, on_types):
+            found.append(LooseEnd(name, (Literal(atom, positive=False),), f"switch the {hp.name_of(name)} off"))
+        elif atom.predicate == "opened" and not kept(atom, open_types):
+            found.append(LooseEnd(name, (Literal(atom, positive=False),), f"close the {hp.name_of(name)}"))
+        elif (atom.predicate == "holding" and Atom("slicer", (name,)) in start
+              and not kept(Atom("held", (name,)), held_types)):
+            place = _put_back(hp, final, name)
+            if place is not None:
+                found.append(LooseEnd(name, (Literal(Atom("in", (name, place))),),
+                                      f"put the {hp.name_of(name)} back on the {hp.name_of(place)}",
+                                      holder=atom.args[0]))
+    # a device is switched off before its door is closed (a Microwave), and both before the knife is put away
+    order = {"toggled": 0, "opened": 1, "in": 2}
+    return tuple(sorted(found, key=lambda e: (order[e.goal[0].atom.predicate], e.target)))
+
+
+def _put_back(hp: HouseholdProblem, state: frozenset[Atom], item: str) -> str | None:
+    """Where the instrument came from, when that is an open surface it fits on, else the first counter or table."""
+    kind = next((a.args[1] for a in state if a.predicate == "kind" and a.args[0] == item), None)
+
+    def surface(place: str) -> bool:
+        place_kind = next((a.args[1] for a in state if a.predicate == "kind" and a.args[0] == place), None)
+        return (all(Atom(p, (place,)) in state for p in ("receptacle", "destination"))
+                and not any(Atom(p, (place,)) in state for p in ("openable", "pickupable", "single-slot", "floor"))
+                and Atom("fits", (str(kind), str(place_kind))) in state)
+
+    origin = [a.args[1] for a in hp.problem.init if a.predicate == "in" and a.args[0] == item]
+    by_type = [n for t in SURFACES for n in sorted(hp.types) if hp.types[n] == t]
+    return next((p for p in origin + by_type if surface(p)), None)
+
+
+def tidy_up(domain: Domain, hp: HouseholdProblem, timed: Sequence[TimedAction], entries: Sequence[GoalEntry] = (),
+            *, planner: str = "builtin", timeout: float = 30.0) -> tuple[tuple[TimedAction, ...], TidyUp]:
+    """``timed`` with its loose ends tidied (module docstring), and what was tidied or left, in words.
+
+    ``domain`` is the full household domain (the clean-up may need CloseObject where the task did not);
+    ``entries`` are the task's goal entries, whose ON / OPENED / PICKED states are kept.
+    """
+    current = tuple(timed)
+    verdict = validate(domain, hp, current)
+    if not verdict.valid:
+        return current, TidyUp((), (f"not tidied: the plan is not valid ({verdict.message})",))
+    done: list[str] = []
+    left: list[str] = []
+    state = verdict.state
+    for end in loose_ends(hp, state, entries):
+        placed = _place(domain, hp, current, state, end, planner, timeout)
+        if isinstance(placed, str):
+            left.append(f"{end.words}: {placed}")
+            continue
+        current, state = placed
+        done.append(end.words)
+    return current, TidyUp(tuple(done), tuple(left))
+
+
+def _place(domain: Domain, hp: HouseholdProblem, timed: tuple[TimedAction, ...], state: frozenset[Atom],
+           end: LooseEnd, planner: str, timeout: float) -> tuple[tuple[TimedAction, ...], frozenset[Atom]] | str:
+    """The plan with one loose end tidied and the state it reaches, or why it could not be."""
+    team = sorted(robot_objects(hp))
+    shared = household.shared_objects(hp) | set(team)
+    last_use = max((t.time for t in timed if end.target in t.action.args), default=-1)
+    free = {r: 1 + max((t.time for t in timed if r in t.action.args), default=-1) for r in team}
+    toucher = max(((t.time, r) for t in timed for r in team if r in t.action.args and end.target in t.action.args),
+                  default=(0, ""))[1]
+    candidates = [end.holder] if end.holder else sorted(team, key=lambda r: (max(free[r], last_use + 1),
+                                                                            r != toucher, r))
+    places = last_places([t.action for t in sorted(timed, key=lambda t: t.time)])
+    reason = "no robot can do it"
+    if end.holder and Atom("can-putobject", (end.holder,)) not in state:
+        reason = f"{hp.name_of(end.holder)} holds it and cannot PutObject"
+    for robot in candidates:
+        plan = _solve(domain, hp, state, robot, end, planner, timeout)
+        if plan is None:
+            continue
+        plan, _ = place_navigation(domain, plan, {robot: places.get(robot)})
+        earliest = max(free[robot], last_use + 1)
+        end_of_plan = 1 + max((t.time for t in timed), default=-1)
+        for start in (_clear_start(timed, plan, earliest, shared), max(earliest, end_of_plan)):
+            merged = tuple(sorted(timed + tuple(TimedAction(start + k, a, TIDY_SUBTASK) for k, a in enumerate(plan)),
+                                  key=lambda t: (t.time, t.action)))
+            verdict = validate(domain, hp, merged)
+            if verdict.valid:
+                return merged, verdict.state
+            reason = f"it would break the plan ({verdict.message})"
+    return reason
+
+
+def _clear_start(timed: Sequence[TimedAction], plan: Sequence[GroundAction], earliest: int,
+                 shared: frozenset[str] | set[str]) -> int:
+    """The first time from ``earliest`` at which no step of ``plan`` shares an object with another robot's action."""
+    used: dict[int, set[str]] = {}
+    for t in timed:
+        used.setdefault(t.time, set()).update(a for a in t.action.args if a not in shared)
+    start = earliest
+    while any(used.get(start + k, set()) & (set(a.args) - shared) for k, a in enumerate(plan)
+              if a.name != "gotoobject"):
+        start += 1
+    return start
+
+
+def _solve(domain: Domain, hp: HouseholdProblem, state: frozenset[Atom], robot: str, end: LooseEnd,
+           planner: str, timeout: float) -> tuple[GroundAction, ...] | None:
+    """A plan for the loose end by ``robot`` alone, on the problem cut down to what the clean-up names."""
+    named = {robot} | {a for lit in end.goal for a in lit.atom.args}
+    named |= {a.args[1] for a in state if a.predicate == "in" and a.args[0] in named}  # where it lies
+    keep = named | set(household.shared_objects(hp))
+    objects = tuple(o for o in hp.problem.objects if o.name in keep)
+    init = frozenset(a for a in state if all(x in keep for x in a.args))
+    problem = Problem(f"{hp.problem.name}-tidy", hp.problem.domain_name, objects, init, end.goal)
+    result = PLANNERS[planner].solve(domain, problem, timeout=timeout)
+    return result.plan if result.solved else None
