@@ -21,8 +21,17 @@ def test_json_output_and_out_directory(tmp_path: Path, capsys: pytest.CaptureFix
         "calls.jsonl", "domain.pddl", "plan.json", "plan.py", "problem.pddl", "report.html",
         "subtask-s1.plan", "subtask-s1.problem.pddl", "trace.jsonl"]
     plan = json.loads((tmp_path / "plan.json").read_text())
-    assert [s["skill"] for s in plan["steps"]][-1] == "PutObject"
+    # verified mode tidies up: the fridge the plan opened is closed again after the apple is in
+    assert [s["skill"] for s in plan["steps"]][-2:] == ["PutObject", "CloseObject"]
+    assert data["tidy"] == {"done": ["close the Fridge"], "left": []}
     compile((tmp_path / "plan.py").read_text(), "plan.py", "exec")
+
+
+def test_no_tidy_leaves_the_plan_as_the_goals_make_it(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["plan", "Put the apple in the fridge", "--no-tidy", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["tidy"] is None
+    assert [s["skill"] for s in data["schedule"]][-1] == "PutObject"
 
 
 def test_exit_codes(capsys: pytest.CaptureFixture[str]) -> None:

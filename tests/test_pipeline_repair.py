@@ -20,7 +20,7 @@ from scaleplan.pipeline.run import plan_instruction
 FIXTURES = Path(__file__).parent / "fixtures" / "scripted"
 CASES = [
     ("plunger_cabinet_light.json", "openobject", "cabinet"),
-    ("sliced_lettuce_microwave.json", "drophandobject", "knife"),
+    ("sliced_lettuce_microwave.json", "putobject", "knife"),  # put down (a knife is never dropped to the floor)
 ]
 
 
@@ -42,6 +42,15 @@ def test_verified_mode_inserts_the_missing_step_and_the_task_succeeds(fixture: s
     assert outcome.execution is not None and outcome.execution.first_failure is None
     assert outcome.score is not None and outcome.score.complete
     assert len(artefacts["calls.jsonl"].splitlines()) >= 3  # propose, decompose, allocate were asked
+
+
+def test_the_knife_put_down_on_the_plate_goes_back_on_the_counter_before_the_plate_is_moved() -> None:
+    plan_request, model = request("sliced_lettuce_microwave.json", Mode.VERIFIED)
+    outcome, _ = plan_instruction(plan_request, model=model)
+    assert outcome.tidy is not None and "put the Knife back on the CounterTop_1" in outcome.tidy.done
+    assert outcome.execution is not None and outcome.score is not None and outcome.score.complete
+    knife = next(o for o in outcome.execution.final_objects if o["objectType"] == "Knife")
+    assert [p.split("|")[0] for p in knife["parentReceptacles"] or ()] == ["CounterTop"]  # not in the microwave
 
 
 @pytest.mark.parametrize(("fixture", "inserted", "on"), CASES)

@@ -92,31 +92,39 @@ def loose_ends(hp: HouseholdProblem, final: frozenset[Atom], entries: Sequence[G
             found.append(LooseEnd(name, (Literal(atom, positive=False),), f"switch the {hp.name_of(name)} off"))
         elif atom.predicate == "opened" and not kept(atom, open_types):
             found.append(LooseEnd(name, (Literal(atom, positive=False),), f"close the {hp.name_of(name)}"))
-        elif (atom.predicate == "holding" and Atom("slicer", (name,)) in start
-              and not kept(Atom("held", (name,)), held_types)):
-            place = _put_back(hp, final, name)
-            if place is not None:
-                found.append(LooseEnd(name, (Literal(Atom("in", (name, place))),),
-                                      f"put the {hp.name_of(name)} back on the {hp.name_of(place)}",
-                                      holder=atom.args[0]))
-    # a device is switched off before its door is closed (a Microwave), and both before the knife is put away
-    order = {"toggled": 0, "opened": 1, "in": 2}
+        elif atom.predicate == "holding" and Atom("slicer", (name,)) in start and not kept(
+                Atom("held", (name,)), held_types):
+            found += _instrument(hp, final, name, atom.args[0])
+        elif (atom.predicate == "in" and Atom("slicer", (atom.args[0],)) in start and atom not in wanted
+              and not _surface(final, atom.args[0], name)):
+            found += _instrument(hp, final, atom.args[0], None)
+    # the knife is put away before anything is closed (it may lie in what is closed), a device is switched off
+    # before its door is closed (a Microwave)
+    order = {"in": 0, "toggled": 1, "opened": 2}
     return tuple(sorted(found, key=lambda e: (order[e.goal[0].atom.predicate], e.target)))
 
 
-def _put_back(hp: HouseholdProblem, state: frozenset[Atom], item: str) -> str | None:
-    """Where the instrument came from, when that is an open surface it fits on, else the first counter or table."""
-    kind = next((a.args[1] for a in state if a.predicate == "kind" and a.args[0] == item), None)
+def _kind(state: frozenset[Atom], item: str) -> str:
+    return next((a.args[1] for a in state if a.predicate == "kind" and a.args[0] == item), "")
 
-    def surface(place: str) -> bool:
-        place_kind = next((a.args[1] for a in state if a.predicate == "kind" and a.args[0] == place), None)
-        return (all(Atom(p, (place,)) in state for p in ("receptacle", "destination"))
-                and not any(Atom(p, (place,)) in state for p in ("openable", "pickupable", "single-slot", "floor"))
-                and Atom("fits", (str(kind), str(place_kind))) in state)
 
+def _surface(state: frozenset[Atom], item: str, place: str) -> bool:
+    """Whether ``place`` is an open fixed surface ``item`` fits on (a counter, a table, a sink: not a plate, a
+    drawer, a toaster or the floor)."""
+    return (all(Atom(p, (place,)) in state for p in ("receptacle", "destination"))
+            and not any(Atom(p, (place,)) in state for p in ("openable", "pickupable", "single-slot", "floor"))
+            and Atom("fits", (_kind(state, item), _kind(state, place))) in state)
+
+
+def _instrument(hp: HouseholdProblem, state: frozenset[Atom], item: str, holder: str | None) -> list[LooseEnd]:
+    """The instrument back where it came from, when that is a surface, else on the first counter or table."""
     origin = [a.args[1] for a in hp.problem.init if a.predicate == "in" and a.args[0] == item]
     by_type = [n for t in SURFACES for n in sorted(hp.types) if hp.types[n] == t]
-    return next((p for p in origin + by_type if surface(p)), None)
+    place = next((p for p in origin + by_type if _surface(state, item, p)), None)
+    if place is None:
+        return []
+    return [LooseEnd(item, (Literal(Atom("in", (item, place))),),
+                     f"put the {hp.name_of(item)} back on the {hp.name_of(place)}", holder=holder)]
 
 
 def tidy_up(domain: Domain, hp: HouseholdProblem, timed: Sequence[TimedAction], entries: Sequence[GoalEntry] = (),
@@ -126,15 +134,20 @@ def tidy_up(domain: Domain, hp: HouseholdProblem, timed: Sequence[TimedAction], 
     ``domain`` is the full household domain (the clean-up may need CloseObject where the task did not);
     ``entries`` are the task's goal entries, whose ON / OPENED / PICKED states are kept.
     """
-    current = tuple(timed)
+    # time indices without actions (left by repairs) would become real steps once a clean-up fills them
+    index = {t: i for i, t in enumerate(sorted({a.time for a in timed}))}
+    current = tuple(TimedAction(index[a.time], a.action, a.subtask) for a in timed)
     verdict = validate(domain, hp, current)
     if not verdict.valid:
         return current, TidyUp((), (f"not tidied: the plan is not valid ({verdict.message})",))
     done: list[str] = []
     left: list[str] = []
+    tried: set[LooseEnd] = set()
     state = verdict.state
-    for end in loose_ends(hp, state, entries):
-        placed = _place(domain, hp, current, state, end, planner, timeout)
+    # one loose end at a time, looked for again after each: putting a knife away may open a drawer
+    while (end := next((e for e in loose_ends(hp, state, entries) if e not in tried), None)) is not None:
+        tried.add(end)
+        placed = _place(domain, hp, current, end, planner, timeout)
         if isinstance(placed, str):
             left.append(f"{end.words}: {placed}")
             continue
@@ -143,9 +156,12 @@ def tidy_up(domain: Domain, hp: HouseholdProblem, timed: Sequence[TimedAction], 
     return current, TidyUp(tuple(done), tuple(left))
 
 
-def _place(domain: Domain, hp: HouseholdProblem, timed: tuple[TimedAction, ...], state: frozenset[Atom],
-           end: LooseEnd, planner: str, timeout: float) -> tuple[tuple[TimedAction, ...], frozenset[Atom]] | str:
-    """The plan with one loose end tidied and the state it reaches, or why it could not be."""
+def _place(domain: Domain, hp: HouseholdProblem, timed: tuple[TimedAction, ...], end: LooseEnd, planner: str,
+           timeout: float) -> tuple[tuple[TimedAction, ...], frozenset[Atom]] | str:
+    """The plan with one loose end tidied and the state it reaches, or why it could not be.
+
+    The clean-up is planned from the state at the time it can start (the plan's steps before then).
+    """
     team = sorted(robot_objects(hp))
     shared = household.shared_objects(hp) | set(team)
     last_use = max((t.time for t in timed if end.target in t.action.args), default=-1)
@@ -156,14 +172,15 @@ def _place(domain: Domain, hp: HouseholdProblem, timed: tuple[TimedAction, ...],
                                                                             r != toucher, r))
     places = last_places([t.action for t in sorted(timed, key=lambda t: t.time)])
     reason = "no robot can do it"
-    if end.holder and Atom("can-putobject", (end.holder,)) not in state:
+    if end.holder and Atom("can-putobject", (end.holder,)) not in hp.problem.init:
         reason = f"{hp.name_of(end.holder)} holds it and cannot PutObject"
     for robot in candidates:
-        plan = _solve(domain, hp, state, robot, end, planner, timeout)
+        earliest = max(free[robot], last_use + 1)
+        before = validate(domain, hp, tuple(t for t in timed if t.time < earliest))
+        plan = _solve(domain, hp, before.state, robot, end, planner, timeout)
         if plan is None:
             continue
         plan, _ = place_navigation(domain, plan, {robot: places.get(robot)})
-        earliest = max(free[robot], last_use + 1)
         end_of_plan = 1 + max((t.time for t in timed), default=-1)
         for start in (_clear_start(timed, plan, earliest, shared), max(earliest, end_of_plan)):
             merged = tuple(sorted(timed + tuple(TimedAction(start + k, a, TIDY_SUBTASK) for k, a in enumerate(plan)),
