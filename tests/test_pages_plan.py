@@ -25,7 +25,7 @@ def test_gantt_marks_failed_steps_subtasks_and_cross_lane_waits(tmp_path: Path) 
     page = (tmp_path / "again" / "report.html").read_text()
     assert page.count('class="step failed"') == 1 and "FAILED: PutObject" in page and "☒ Fridge contains Apple" in page
     assert "terminal actions" in page and "PutObject(Apple, Fridge), SwitchOff(LightSwitch)" in page
-    assert page.count('class="subtask-span"') == 2  # the saved plan says which subtask each step serves
+    assert page.count('class="subtask-span"') == 3  # the saved plan says which subtask each step serves (s1, s2, tidy)
     # robot2 waits for robot1's subtask: one arrow across the lanes, a bracket per subtask
     hand = (GroundAction("gotoobject", ("robot1", "apple_1")), GroundAction("pickupobject", ("robot1", "apple_1")))
     switch = GroundAction("switchoff", ("robot2", "lightswitch_1"))

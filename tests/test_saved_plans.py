@@ -30,12 +30,12 @@ def test_plan_json_records_what_the_plan_is_for(saved: Path) -> None:
     assert plan["terminal_actions"] == ["PutObject(Apple, Fridge)", "SwitchOff(LightSwitch)"]
     assert plan["validation"]["valid"] is True
     assert plan["pddl_plan"][0]["action"].startswith("(gotoobject ")
-    assert {p["subtask"] for p in plan["pddl_plan"]} == {"s1", "s2"}
+    assert {p["subtask"] for p in plan["pddl_plan"]} == {"s1", "s2", "tidy"}  # tidy: the fridge is closed again
 
 
 def test_trace_has_every_executed_step_with_where_the_robot_stood_and_what_changed(saved: Path) -> None:
     lines = [json.loads(x) for x in (saved / "trace.jsonl").read_text().splitlines()]
-    assert len(lines) == 8 and all(x["success"] for x in lines)
+    assert len(lines) == 9 and all(x["success"] for x in lines)
     assert all(len(x["robot_position"]) == 3 for x in lines)
     assert {x["robot"] for x in lines} == {"robot1", "robot2"}
     put = next(x for x in lines if x["skill"] == "PutObject")
@@ -49,7 +49,7 @@ def test_execute_replays_the_saved_plan_and_scores_it(saved: Path, tmp_path: Pat
                                                       capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["execute", str(saved / "plan.json"), "--json", "--out", str(tmp_path)]) == 0
     data = json.loads(capsys.readouterr().out)
-    assert data["score"]["complete"] and data["execution"]["succeeded"] == 8
+    assert data["score"]["complete"] and data["execution"]["succeeded"] == 9
     assert (tmp_path / "trace.jsonl").read_text() == (saved / "trace.jsonl").read_text()
     assert (tmp_path / "report.html").is_file()
 
@@ -85,7 +85,7 @@ def test_validate_checks_plan_json_and_sas_plan(saved: Path, tmp_path: Path,
                                                 capsys: pytest.CaptureFixture[str]) -> None:
     domain, problem = str(saved / "domain.pddl"), str(saved / "problem.pddl")
     assert main(["validate", "--domain", domain, "--problem", problem, "--plan", str(saved / "plan.json")]) == 0
-    assert "valid: 8 steps reach the goal" in capsys.readouterr().out
+    assert "valid: 9 steps reach the goal" in capsys.readouterr().out
     for subtask in ("s1", "s2"):
         assert main(["validate", "--domain", "household", "--problem", str(saved / f"subtask-{subtask}.problem.pddl"),
                      "--plan", str(saved / f"subtask-{subtask}.plan")]) == 0

@@ -46,7 +46,7 @@ from scaleplan.pipeline.relevance import GroundedTask, filter_task, ground_propo
 from scaleplan.pipeline.repair import repair, validate
 from scaleplan.pipeline.request import Filtering, PlanRequest
 from scaleplan.pipeline.subplans import State, SubtaskSolver, restricted_problem
-from scaleplan.pipeline.tidy import tidy_up
+from scaleplan.pipeline.tidy import tidy_stage
 from scaleplan.planners.fast_downward import sas_plan_text
 from scaleplan.planners.grounding import GroundAction
 from scaleplan.robots import Team, parse_team
@@ -219,12 +219,12 @@ def _plan_instruction(request: PlanRequest, model: ChatModel | None, simulator: 
     else:
         validation = run.timed(Stage.VALIDATE, lambda: validate(domain, hp, timed_plan))
     if request.tidy_used and validation.valid:
-        timed_plan, tidied = run.timed(Stage.VALIDATE, lambda: tidy_up(
-            domain, hp, timed_plan, (*request.goals, *proposal.goals), planner=request.planner,
+        tidied = run.timed(Stage.VALIDATE, lambda: tidy_stage(
+            domain, filtered, hp, timed_plan, validation, (*request.goals, *proposal.goals), planner=request.planner,
             timeout=request.planner_timeout))
-        run.update(tidy=tidied)
-        if tidied.done:
-            validation = validate(domain, hp, timed_plan)
+        timed_plan, validation = tidied.timed, tidied.validation
+        run.update(tidy=tidied.report)
+        artefacts.update(tidied.artefacts)
     run.update(timed_plan=timed_plan, validation=validation)
     if request.mode is Mode.VERIFIED and not validation.valid:
         return run.fail(Stage.VALIDATE, f"the plan is still invalid after repair: {validation.message}"), \

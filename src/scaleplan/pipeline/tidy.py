@@ -27,12 +27,15 @@ therefore never undoes a goal: the validator checks the task's goal after every 
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, replace
+from types import MappingProxyType
 
 from scaleplan.domains import household
 from scaleplan.domains.household import HouseholdProblem
+from scaleplan.graph.filtering import FilteredProblem
 from scaleplan.pddl.model import Atom, Domain, Literal, Problem
+from scaleplan.pddl.write import domain_to_pddl, problem_to_pddl
 from scaleplan.pipeline.integrate import robot_objects
 from scaleplan.pipeline.navigation import last_places, place_navigation
 from scaleplan.pipeline.outcome import TidyUp, TimedAction
@@ -40,6 +43,7 @@ from scaleplan.pipeline.repair import validate
 from scaleplan.planners.grounding import GroundAction
 from scaleplan.planners.registry import PLANNERS
 from scaleplan.task import GoalEntry, GoalState
+from scaleplan.validator import ValidationResult
 from scaleplan.world.knowledge import base_type
 
 TIDY_SUBTASK = "tidy"
@@ -68,7 +72,7 @@ def loose_ends(hp: HouseholdProblem, final: frozenset[Atom], entries: Sequence[G
     >>> from scaleplan.robots import DEFAULT_TEAM
     >>> from scaleplan.world.scene import Scene, SceneObject
     >>> scene = Scene("demo", "kitchen", (SceneObject("Fridge|1", "Fridge", openable=True),
-    ...                                   SceneObject("Faucet|1", "Faucet", toggleable=True)))
+    ...                                   SceneObject("Faucet|1", "Faucet")))
     >>> hp = household.problem_from_scene(scene, DEFAULT_TEAM)
     >>> final = hp.problem.init | {Atom("opened", ("fridge_1",)), Atom("toggled", ("faucet_1",))}
     >>> [end.words for end in loose_ends(hp, final)]
@@ -125,6 +129,43 @@ def _instrument(hp: HouseholdProblem, state: frozenset[Atom], item: str, holder:
         return []
     return [LooseEnd(item, (Literal(Atom("in", (item, place))),),
                      f"put the {hp.name_of(item)} back on the {hp.name_of(place)}", holder=holder)]
+
+
+@dataclass(frozen=True)
+class Tidied:
+    """The tidied plan, its validation, what was tidied or left (in words), and the filtered PDDL files widened
+    to the actions and objects the clean-up used (so ``scaleplan validate`` accepts the saved plan)."""
+
+    timed: tuple[TimedAction, ...]
+    validation: ValidationResult
+    report: TidyUp
+    artefacts: Mapping[str, str]
+
+
+def tidy_stage(domain: Domain, filtered: FilteredProblem, hp: HouseholdProblem, timed: Sequence[TimedAction],
+               validation: ValidationResult, entries: Sequence[GoalEntry] = (), *, planner: str = "builtin",
+               timeout: float = 30.0) -> Tidied:
+    """The pipeline's tidy-up stage: :func:`tidy_up`, revalidated, with the PDDL artefacts that cover it."""
+    tidied, report = tidy_up(domain, hp, timed, entries, planner=planner, timeout=timeout)
+    if not report.done:
+        return Tidied(tuple(timed), validation, report, MappingProxyType({}))
+    covering = _covering(domain, filtered, hp, tidied)
+    files = {"domain.pddl": domain_to_pddl(covering.domain), "problem.pddl": problem_to_pddl(covering.problem)}
+    return Tidied(tidied, validate(domain, hp, tidied), report, MappingProxyType(files))
+
+
+def _covering(domain: Domain, filtered: FilteredProblem, hp: HouseholdProblem,
+              timed: Sequence[TimedAction]) -> FilteredProblem:
+    """``filtered`` with the schemas and objects ``timed`` uses that it lacks (the clean-up's CloseObject, a
+    counter)."""
+    used = {t.action.name for t in timed}
+    kept = {a.name for a in filtered.domain.actions}
+    names = {o.name for o in filtered.problem.objects} | {a for t in timed for a in t.action.args}
+    actions = filtered.domain.actions + tuple(a for a in domain.actions if a.name in used and a.name not in kept)
+    objects = tuple(o for o in hp.problem.objects if o.name in names)
+    init = filtered.problem.init | {a for a in hp.problem.init if all(x in names for x in a.args)}
+    return replace(filtered, domain=replace(filtered.domain, predicates=domain.predicates, actions=actions),
+                   problem=replace(filtered.problem, objects=objects, init=frozenset(init)))
 
 
 def tidy_up(domain: Domain, hp: HouseholdProblem, timed: Sequence[TimedAction], entries: Sequence[GoalEntry] = (),
