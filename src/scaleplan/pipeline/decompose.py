@@ -13,10 +13,10 @@ three kinds costs three plans, not a hundred. A subtask impossible from the
 initial state is planned from the state after the subtasks before it, and then waits
 for them.
 
-Dependencies: what the instruction orders ("first ... then"), and any two subtasks
-whose plans touch a common object (other than the domain's shared bookkeeping
-objects) run one after the other, in instruction order - so parallel subtasks never
-use the same object.
+Dependencies: what the instruction orders ("first ... then"), and a subtask impossible
+from the initial state waits for those before it. Subtasks that merely share an object
+(a fridge, a drawer) are not chained: integration serialises only their conflicting
+steps (:mod:`scaleplan.pipeline.integrate`), so fetching runs in parallel.
 """
 
 from __future__ import annotations
@@ -57,12 +57,6 @@ class SubtaskOptions:
 def skill_length(plan: Sequence[GroundAction]) -> int:
     """Time steps a plan takes: its skill actions (bookkeeping actions take no robot time)."""
     return sum(1 for a in plan if household.SKILL_OF.get(a.name) is not None)
-
-
-def touched_objects(hp: HouseholdProblem, plan: Sequence[GroundAction], robots: frozenset[str]) -> frozenset[str]:
-    """The non-robot, non-bookkeeping objects a plan names."""
-    shared = household.shared_objects(hp)
-    return frozenset(a for action in plan for a in action.args if a not in robots and a not in shared)
 
 
 def subtasks_from(task: GroundedTask, proposal: Proposal) -> tuple[Subtask, ...]:
@@ -163,19 +157,6 @@ def plan_options(filtered: FilteredProblem, hp: HouseholdProblem, team: Team, su
     return SubtaskOptions(subtask.id, tuple(found), "" if found else last)
 
 
-def _ancestors(subtask_id: str, subtasks: list[Subtask]) -> set[str]:
-    """Every subtask that ``subtask_id`` waits for, directly or through others."""
-    by_id = {s.id: s for s in subtasks}
-    seen: set[str] = set()
-    todo = list(by_id[subtask_id].depends_on) if subtask_id in by_id else []
-    while todo:
-        current = todo.pop()
-        if current not in seen:
-            seen.add(current)
-            todo += list(by_id[current].depends_on) if current in by_id else []
-    return seen
-
-
 def decompose_offline(task: GroundedTask, proposal: Proposal, filtered: FilteredProblem, team: Team, *,
                       planner: str = "builtin", timeout: float = 30.0, solver: SubtaskSolver | None = None
                       ) -> tuple[tuple[Subtask, ...], dict[str, SubtaskOptions]]:
@@ -184,11 +165,9 @@ def decompose_offline(task: GroundedTask, proposal: Proposal, filtered: Filtered
     solver = solver or SubtaskSolver(filtered.domain, filtered.problem, [hp.pddl_names[r.name] for r in team],
                                      planner=planner, timeout=timeout)
     subtasks = list(subtasks_from(task, proposal))
-    robot_names = frozenset(hp.pddl_names[r.name] for r in team)
     init = filtered.problem.init
     sequential_state = init
     options: dict[str, SubtaskOptions] = {}
-    touched: dict[str, frozenset[str]] = {}
     for i, subtask in enumerate(subtasks):
         found = plan_options(filtered, hp, team, subtask, init, planner=planner, timeout=timeout, solver=solver)
         if not found.plans and i > 0:
@@ -198,12 +177,7 @@ def decompose_offline(task: GroundedTask, proposal: Proposal, filtered: Filtered
                 earlier = tuple(s.id for s in subtasks[:i])
                 subtask = replace(subtask, depends_on=tuple(sorted(set(subtask.depends_on) | set(earlier))))
         best = found.best_plan()
-        touched[subtask.id] = touched_objects(hp, best, robot_names)
-        # sharing objects orders two subtasks by position, unless the instruction already orders them the
-        # other way ("put it on the plate once the plate's been washed"): never make a cycle
-        overlap = [s.id for s in subtasks[:i] if touched[s.id] & touched[subtask.id]
-                   and subtask.id not in _ancestors(s.id, subtasks)]
-        subtasks[i] = replace(subtask, depends_on=tuple(sorted(set(subtask.depends_on) | set(overlap))))
+        subtasks[i] = subtask
         options[subtask.id] = found
         sequential_state = apply_all(filtered.domain, sequential_state, best)
     return tuple(subtasks), options

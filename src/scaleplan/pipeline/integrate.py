@@ -1,17 +1,19 @@
 """Integrate (paper §III-D): the subtasks' plans as one time-indexed multi-robot plan.
 
 Subtasks are placed in the order allocation starts them. Each one starts when its
-dependencies are done and its robots are free, and later still if its actions name an
-object that a subtask already placed uses in an overlapping time span - so no two
-robots ever work on the same object at once. Its actions then take one time index
-each. The plan of a subtask comes from a *producer*: offline, the planner solving the
+dependencies are done and its robots are free; each of its actions then goes at the
+first time index after its previous one at which it conflicts with nothing placed
+before: it waits for the actions that name the same object (the same receptacle, an
+open or close of a shared one), and only those - so fetching runs in parallel while
+putting into one fridge is serialised, and no two robots ever work on one object at
+once. The plan of a subtask comes from a *producer*: offline, the planner solving the
 subtask from the state the subtasks before it leave; with a model, the model's own
 action sequence grounded against that state (see :func:`grounded_steps`).
 
 Parallel subtasks are planned one after the other against the sequential state. That
-is sound: an action's preconditions name only its own arguments, so a subtask that
-relied on an effect of one running beside it would name one of that subtask's
-objects, and would have been made to wait for it.
+is sound: an action's preconditions name only its own arguments, so an action that
+relied on an effect of a subtask running beside it names one of that effect's
+objects, and waits for it (see :class:`_Uses`).
 """
 
 from __future__ import annotations
@@ -24,8 +26,7 @@ from scaleplan.domains.household import HouseholdProblem
 from scaleplan.errors import InputError
 from scaleplan.pddl.model import Domain
 from scaleplan.pipeline.allocate import Allocation
-from scaleplan.pipeline.decompose import touched_objects
-from scaleplan.pipeline.navigation import place_navigation
+from scaleplan.pipeline.navigation import NAVIGATION_ACTION, place_navigation
 from scaleplan.pipeline.outcome import Subtask, SubtaskPlan, TimedAction
 from scaleplan.pipeline.subplans import State, apply_all
 from scaleplan.planners.grounding import GroundAction
@@ -45,14 +46,13 @@ class Integration:
 def integrate(domain: Domain, hp: HouseholdProblem, subtasks: Sequence[Subtask], allocation: Allocation,
               init: State, produce: Producer) -> Integration:
     """See the module docstring. Subtasks whose producer fails are left out and named in ``failures``."""
-    position = {s.id: i for i, s in enumerate(subtasks)}
-    ordered = sorted(subtasks, key=lambda s: (allocation.start.get(s.id, 0), position[s.id]))
-    robots_pddl = robot_objects(hp)
+    ordered = _in_order(subtasks)
+    uses = _Uses(hp, init)
+    team = sorted(hp.object_ids[r] for r in robot_objects(hp))
     state = init
     end: dict[str, int] = {}
     free: dict[str, int] = {}
     location: dict[str, str] = {}
-    placed: list[tuple[int, int, frozenset[str]]] = []
     timed: list[TimedAction] = []
     failures: list[str] = []
     for subtask in ordered:
@@ -60,23 +60,47 @@ def integrate(domain: Domain, hp: HouseholdProblem, subtasks: Sequence[Subtask],
         if option is None:
             failures.append(f"{subtask.id} ({subtask.description}) has no robot")
             continue
-        produced = produce(subtask, option.robots, state)
+        robots = option.robots
+        produced = produce(subtask, robots, state)
+        # side by side, an earlier subtask may keep what this one needs (the one knife in robot1's hand):
+        # then a robot that can do it from here does it, the first free first
+        for other in sorted(team, key=lambda r: (free.get(r, 0), r)):
+            if not isinstance(produced, str):
+                break
+            if (other,) != robots:
+                again = produce(subtask, (other,), state)
+                if not isinstance(again, str):
+                    robots, produced = (other,), again
         if isinstance(produced, str):
             failures.append(f"{subtask.id} ({subtask.description}): {produced}")
             continue
         produced, places = place_navigation(domain, produced, location)
         location.update(places)
-        objects = touched_objects(hp, produced, robots_pddl)
-        start = max([end.get(d, 0) for d in subtask.depends_on] + [free.get(r, 0) for r in option.robots] + [0])
-        start = _clear_of(placed, start, len(produced), objects)
-        timed += [TimedAction(start + k, action, subtask.id) for k, action in enumerate(produced)]
-        end[subtask.id] = start + len(produced)
-        for robot in option.robots:
+        start = max([end.get(d, 0) for d in subtask.depends_on] + [free.get(r, 0) for r in robots] + [0])
+        times = uses.place(produced, start)
+        timed += [TimedAction(t, action, subtask.id) for t, action in zip(times, produced, strict=True)]
+        end[subtask.id] = max(times, default=start - 1) + 1
+        for robot in robots:
             free[robot] = end[subtask.id]
-        placed.append((start, end[subtask.id], objects))
         state = apply_all(domain, state, produced)
     timed.sort(key=lambda t: (t.time, t.action))
     return Integration(tuple(timed), tuple(failures))
+
+
+def _in_order(subtasks: Sequence[Subtask]) -> list[Subtask]:
+    """The instruction's order, each subtask after those it depends on: subtasks that share objects are planned
+    in the order the instruction gives them (the first's effects are the second's start), even when they run
+    side by side."""
+    done: set[str] = set()
+    ordered: list[Subtask] = []
+    remaining = list(subtasks)
+    while remaining:
+        ready = next((s for s in remaining if all(d in done or d not in {x.id for x in remaining}
+                                                  for d in s.depends_on)), remaining[0])
+        remaining.remove(ready)
+        ordered.append(ready)
+        done.add(ready.id)
+    return ordered
 
 
 def robot_objects(hp: HouseholdProblem) -> frozenset[str]:
@@ -84,15 +108,50 @@ def robot_objects(hp: HouseholdProblem) -> frozenset[str]:
     return frozenset(o.name for o in hp.problem.objects if o.type == "robot")
 
 
-def _clear_of(placed: Sequence[tuple[int, int, frozenset[str]]], start: int, length: int,
-              objects: frozenset[str]) -> int:
-    moved = True
-    while moved:
-        moved = False
-        for begin, finish, used in placed:
-            if used & objects and begin < start + max(length, 1) and start < finish:
-                start, moved = finish, True
-    return start
+#: Unary facts that can change: an object with none of them (a counter, a table) is an *open surface*.
+_CHANGEABLE = ("pickupable", "openable", "toggleable", "single-slot", "sliceable", "breakable", "dirty", "movable",
+               "fillable")
+
+
+class _Uses:
+    """When each object is used, so that a subtask's actions go as early as only real conflicts allow.
+
+    An action that names an object (other than a robot or a shared bookkeeping object) waits until every action
+    placed before it that names the object has run - the same object, the same receptacle, an open or close of a
+    shared one. That is sound for the same reason as placing whole subtasks was: an action's preconditions and
+    effects name only its arguments, and each subtask was planned from the state the subtasks placed before it
+    leave. Open surfaces (counters, tables: no fact about them alone can change) only may not be used by two
+    robots at one time index. GoToObject moves next to the action it serves.
+    """
+
+    def __init__(self, hp: HouseholdProblem, init: State) -> None:
+        self.ignored = household.shared_objects(hp) | robot_objects(hp)
+        fixed = {a.args[0] for a in init if len(a.args) == 1 and a.predicate in _CHANGEABLE}
+        self.surfaces = frozenset(a.args[0] for a in init if a.predicate == "receptacle" and a.args[0] not in fixed)
+        self.last: dict[str, int] = {}
+        self.at: dict[str, set[int]] = {}
+
+    def place(self, plan: Sequence[GroundAction], start: int) -> list[int]:
+        """A time for each action of ``plan`` (in order, one robot-step apart at least), recorded as used."""
+        times: list[int] = []
+        pending = 0  # GoToObject actions waiting to go right before the next action
+        t = start
+        for action in plan:
+            if action.name == NAVIGATION_ACTION:
+                pending += 1
+                continue
+            objects = [a for a in action.args if a not in self.ignored]
+            when = max([t + pending] + [self.last[o] + 1 for o in objects if o not in self.surfaces and o in self.last])
+            while any(when in self.at.get(o, ()) for o in objects if o in self.surfaces):
+                when += 1
+            times += list(range(when - pending, when + 1))
+            for o in objects:
+                self.last[o] = max(self.last.get(o, -1), when)
+                self.at.setdefault(o, set()).add(when)
+            pending = 0
+            t = when + 1
+        times += list(range(t, t + pending))  # a plan ending in GoToObject
+        return times
 
 
 def _read_call(hp: HouseholdProblem, robot: str, call: TerminalAction, state: State,
