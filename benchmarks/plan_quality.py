@@ -1,6 +1,6 @@
 """Plan quality beyond "the goals were met" (issue 11), over MAT2-THOR-R and built-in demo instructions.
 
-    SCALEPLAN_DATA=/work/shared/data .venv/bin/python benchmarks/plan_quality.py [--no-faults] [--limit N]
+    SCALEPLAN_DATA=/work/shared/data .venv/bin/python benchmarks/plan_quality.py [--no-faults] [--limit N] [--no-tidy]
 
 Every instruction is planned in ``verified`` mode and executed in ThorSim with execution repair off, so the
 plan is measured as written. Rows:
@@ -177,7 +177,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--no-faults", action="store_true", help="skip the fault-injection rows")
     parser.add_argument("--limit", type=int, help="at most N MAT2-THOR-R tasks")
+    parser.add_argument("--no-tidy", action="store_true", help="plan without the tidy-up stage")
     options = parser.parse_args()
+    extra = {"tidy": False} if options.no_tidy else {}
     n = {k: 0 for k in ("cases", "plans", "valid_fail", "replay_ok", "replay_n", "builtin_refuse", "builtin",
                         "left", "inside", "floor", "knife_held", "multi", "multi_n", "faults", "without", "with")}
     robots_used: list[int] = []
@@ -188,7 +190,7 @@ def main() -> None:
     for case in cases(options.limit):
         n["cases"] += 1
         watch = Watch(len(case.team))
-        outcome, artefacts = plan_instruction(request(case, max_execution_repairs=0), simulator=watch)  # type: ignore[arg-type]
+        outcome, artefacts = plan_instruction(request(case, max_execution_repairs=0, **extra), simulator=watch)  # type: ignore[arg-type]
         if outcome.schedule is None or outcome.execution is None:
             continue
         n["plans"] += 1

@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import json
 from collections.abc import Mapping
 from dataclasses import replace
+from pathlib import Path
 from typing import Any
 
 import pytest
 
+from scaleplan.cli.main import main
 from scaleplan.pipeline.outcome import Mode, PlanOutcome
 from scaleplan.pipeline.request import PlanRequest
 from scaleplan.pipeline.run import plan_instruction
@@ -77,3 +80,19 @@ def test_clean_up_runs_beside_the_task_when_a_robot_is_free() -> None:
     assert outcome.schedule is not None and untidy.schedule is not None
     assert outcome.schedule.makespan == untidy.schedule.makespan + 1
     assert [s.skill for s in outcome.schedule.steps][-1] == "CloseObject"
+
+
+@pytest.mark.parametrize(("instruction", "scene"), [
+    ("Put the apple in the fridge and switch off the light", "kitchen"),
+    ("Give the mug in the sink a good scrub.", "FloorPlan10"),  # the filter kept no CloseObject, no switch-off
+])
+def test_the_saved_pddl_files_cover_the_tidied_plan(instruction: str, scene: str, tmp_path: Path,
+                                                    capsys: pytest.CaptureFixture[str], request: Any) -> None:
+    if scene.startswith("FloorPlan"):
+        request.getfixturevalue("data_dir")
+    assert main(["plan", instruction, "--scene", scene, "--out", str(tmp_path)]) == 0
+    assert json.loads((tmp_path / "plan.json").read_text())["validation"]["valid"]
+    capsys.readouterr()
+    assert main(["validate", "--domain", str(tmp_path / "domain.pddl"), "--problem", str(tmp_path / "problem.pddl"),
+                 "--plan", str(tmp_path / "plan.json")]) == 0
+    assert "valid:" in capsys.readouterr().out

@@ -76,7 +76,7 @@ def integrate(domain: Domain, hp: HouseholdProblem, subtasks: Sequence[Subtask],
             continue
         produced, places = place_navigation(domain, produced, location)
         location.update(places)
-        start = max([end.get(d, 0) for d in subtask.depends_on] + [free.get(r, 0) for r in robots] + [0])
+        start = max([end.get(d, 0) for d in subtask.depends_on] + [0])  # robots wait action by action (_Uses)
         times = uses.place(produced, start)
         timed += [TimedAction(t, action, subtask.id) for t, action in zip(times, produced, strict=True)]
         end[subtask.id] = max(times, default=start - 1) + 1
@@ -114,43 +114,53 @@ _CHANGEABLE = ("pickupable", "openable", "toggleable", "single-slot", "sliceable
 
 
 class _Uses:
-    """When each object is used, so that a subtask's actions go as early as only real conflicts allow.
+    """When each object and robot is used, so that an action goes as early as only real conflicts allow.
 
-    An action that names an object (other than a robot or a shared bookkeeping object) waits until every action
-    placed before it that names the object has run - the same object, the same receptacle, an open or close of a
-    shared one. That is sound for the same reason as placing whole subtasks was: an action's preconditions and
-    effects name only its arguments, and each subtask was planned from the state the subtasks placed before it
-    leave. Open surfaces (counters, tables: no fact about them alone can change) only may not be used by two
-    robots at one time index. GoToObject moves next to the action it serves.
+    An action waits for its robots' previous actions and for every action placed before it that names one of its
+    objects (other than shared bookkeeping objects): the same object, the same receptacle, an open or close of a
+    shared one. That is sound because an action's preconditions and effects name only its arguments, each
+    subtask's plan is valid from the state the subtasks placed before it leave, and reordering a plan so that
+    every action stays after the earlier ones it shares a robot or an object with keeps it valid. Open surfaces
+    (counters, tables: no fact about them alone can change) only may not be used by two robots at one time
+    index. GoToObject goes right before the action it serves.
     """
 
     def __init__(self, hp: HouseholdProblem, init: State) -> None:
-        self.ignored = household.shared_objects(hp) | robot_objects(hp)
+        self.robots = robot_objects(hp)
+        self.ignored = household.shared_objects(hp) | self.robots
         fixed = {a.args[0] for a in init if len(a.args) == 1 and a.predicate in _CHANGEABLE}
         self.surfaces = frozenset(a.args[0] for a in init if a.predicate == "receptacle" and a.args[0] not in fixed)
         self.last: dict[str, int] = {}
         self.at: dict[str, set[int]] = {}
+        self.free: dict[str, int] = {}
 
     def place(self, plan: Sequence[GroundAction], start: int) -> list[int]:
-        """A time for each action of ``plan`` (in order, one robot-step apart at least), recorded as used."""
-        times: list[int] = []
-        pending = 0  # GoToObject actions waiting to go right before the next action
-        t = start
-        for action in plan:
-            if action.name == NAVIGATION_ACTION:
-                pending += 1
+        """A time for each action of ``plan`` (none before ``start``), recorded as used."""
+        times = [start] * len(plan)
+        pending: dict[str, list[int]] = {}  # per robot, its GoToObject actions waiting for the action they serve
+        for i, action in enumerate(plan):
+            robots = [a for a in action.args if a in self.robots]
+            if action.name == NAVIGATION_ACTION and robots:
+                pending.setdefault(robots[0], []).append(i)
                 continue
             objects = [a for a in action.args if a not in self.ignored]
-            when = max([t + pending] + [self.last[o] + 1 for o in objects if o not in self.surfaces and o in self.last])
+            when = max([start] + [self.free.get(r, 0) + len(pending.get(r, ())) for r in robots]
+                       + [self.last[o] + 1 for o in objects if o not in self.surfaces and o in self.last])
             while any(when in self.at.get(o, ()) for o in objects if o in self.surfaces):
                 when += 1
-            times += list(range(when - pending, when + 1))
+            for r in robots:
+                waiting = pending.pop(r, [])
+                for k, index in enumerate(waiting):
+                    times[index] = when - len(waiting) + k
+                self.free[r] = when + 1
+            times[i] = when
             for o in objects:
                 self.last[o] = max(self.last.get(o, -1), when)
                 self.at.setdefault(o, set()).add(when)
-            pending = 0
-            t = when + 1
-        times += list(range(t, t + pending))  # a plan ending in GoToObject
+        for robot, waiting in pending.items():  # a plan ending in GoToObject
+            for k, index in enumerate(waiting):
+                times[index] = max(start, self.free.get(robot, 0)) + k
+            self.free[robot] = max(start, self.free.get(robot, 0)) + len(waiting)
         return times
 
 

@@ -164,7 +164,8 @@ def _covering(domain: Domain, filtered: FilteredProblem, hp: HouseholdProblem,
     actions = filtered.domain.actions + tuple(a for a in domain.actions if a.name in used and a.name not in kept)
     objects = tuple(o for o in hp.problem.objects if o.name in names)
     init = filtered.problem.init | {a for a in hp.problem.init if all(x in names for x in a.args)}
-    return replace(filtered, domain=replace(filtered.domain, predicates=domain.predicates, actions=actions),
+    widened = replace(filtered.domain, types=domain.types, predicates=domain.predicates, actions=actions)
+    return replace(filtered, domain=widened,
                    problem=replace(filtered.problem, objects=objects, init=frozenset(init)))
 
 
