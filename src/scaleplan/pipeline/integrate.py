@@ -28,6 +28,7 @@ from scaleplan.pddl.model import Domain
 from scaleplan.pipeline.allocate import Allocation
 from scaleplan.pipeline.navigation import NAVIGATION_ACTION, place_navigation
 from scaleplan.pipeline.outcome import Subtask, SubtaskPlan, TimedAction
+from scaleplan.pipeline.relevance import PLACE_PREDICATE
 from scaleplan.pipeline.subplans import State, apply_all
 from scaleplan.planners.grounding import GroundAction
 from scaleplan.schedule import Schedule, Step
@@ -77,7 +78,7 @@ def integrate(domain: Domain, hp: HouseholdProblem, subtasks: Sequence[Subtask],
         produced, places = place_navigation(domain, produced, location)
         location.update(places)
         start = max([end.get(d, 0) for d in subtask.depends_on] + [0])  # robots wait action by action (_Uses)
-        times = uses.place(produced, start)
+        times = uses.place(produced, start, _reach(domain, state, produced))
         timed += [TimedAction(t, action, subtask.id) for t, action in zip(times, produced, strict=True)]
         end[subtask.id] = max(times, default=start - 1) + 1
         for robot in robots:
@@ -85,6 +86,24 @@ def integrate(domain: Domain, hp: HouseholdProblem, subtasks: Sequence[Subtask],
         state = apply_all(domain, state, produced)
     timed.sort(key=lambda t: (t.time, t.action))
     return Integration(tuple(timed), tuple(failures))
+
+
+def _reach(domain: Domain, state: State, plan: Sequence[GroundAction]) -> list[frozenset[str]]:
+    """Per action, what holds its arguments and what they hold, in the state it runs in: the domain's actions name
+    only their arguments, yet slicing the lettuce on a plate must not overlap carrying the plate away."""
+    found: list[frozenset[str]] = []
+    for action in plan:
+        inside = [a.args for a in state if a.predicate == PLACE_PREDICATE and len(a.args) == 2]
+        reached = set(action.args)
+        for going_up in (True, False):
+            frontier = set(action.args)
+            while frontier:
+                step = {p if going_up else o for o, p in inside if (o if going_up else p) in frontier} - reached
+                reached |= step
+                frontier = step
+        found.append(frozenset(reached - set(action.args)))
+        state = apply_all(domain, state, [action])
+    return found
 
 
 def _in_order(subtasks: Sequence[Subtask]) -> list[Subtask]:
@@ -134,8 +153,9 @@ class _Uses:
         self.at: dict[str, set[int]] = {}
         self.free: dict[str, int] = {}
 
-    def place(self, plan: Sequence[GroundAction], start: int) -> list[int]:
-        """A time for each action of ``plan`` (none before ``start``), recorded as used."""
+    def place(self, plan: Sequence[GroundAction], start: int, reach: Sequence[frozenset[str]]) -> list[int]:
+        """A time for each action of ``plan`` (none before ``start``), recorded as used; ``reach`` gives per
+        action the objects it affects besides its arguments (what they hold, what holds them)."""
         times = [start] * len(plan)
         pending: dict[str, list[int]] = {}  # per robot, its GoToObject actions waiting for the action they serve
         for i, action in enumerate(plan):
@@ -143,7 +163,7 @@ class _Uses:
             if action.name == NAVIGATION_ACTION and robots:
                 pending.setdefault(robots[0], []).append(i)
                 continue
-            objects = [a for a in action.args if a not in self.ignored]
+            objects = sorted({a for a in action.args if a not in self.ignored} | (reach[i] - self.ignored))
             when = max([start] + [self.free.get(r, 0) + len(pending.get(r, ())) for r in robots]
                        + [self.last[o] + 1 for o in objects if o not in self.surfaces and o in self.last])
             while any(when in self.at.get(o, ()) for o in objects if o in self.surfaces):
