@@ -15,7 +15,8 @@ plan is measured as written. Rows:
 - plans that put an instrument (Knife, ButterKnife) on the floor (DropHandObject), or end with one in a hand;
 - robots used, plans using more than one robot among those with several subtasks, mean makespan, idle
   robot-steps (team size x makespan - steps), and makespan / bound, the bound being the longest subtask on its
-  fastest robot or coalition (``PlanOutcome.subtask_options``; see :func:`lower_bound`);
+  fastest robot or coalition (``PlanOutcome.subtask_options``; see :func:`lower_bound`), and the same bound raised
+  to the work a robot must do alone (:func:`workload_bound`);
 - injected faults (an action refused half way; the robot acting half way stops) recovered: goals met with
   execution repair (verified mode, 2 rounds) against without.
 
@@ -138,6 +139,19 @@ def lower_bound(outcome: Any) -> int | None:
     return max((min(o.duration for o in opts) for opts in options.values() if opts), default=None)
 
 
+def workload_bound(outcome: Any) -> int | None:
+    """:func:`lower_bound`, or more when one robot is in every option of several subtasks (the only robot with a
+    skill): it must do all of them one after the other. The same yardstick caveat applies."""
+    options = getattr(outcome, "subtask_options", None)
+    bound = lower_bound(outcome)
+    if not options or bound is None:
+        return bound
+    robots = {r for opts in options.values() for o in opts for r in o.robots}
+    forced = [sum(min(o.duration for o in opts) for opts in options.values()
+                  if opts and all(r in o.robots for o in opts)) for r in sorted(robots)]
+    return max([bound, *forced])
+
+
 def replays(artefacts: Mapping[str, str], case: Case, records: Any) -> bool | None:
     try:
         from scaleplan.sim.thorsim.controller import replay_plan_script
@@ -186,6 +200,7 @@ def main() -> None:
     makespans: list[int] = []
     idle: list[int] = []
     ratios: list[float] = []
+    workload_ratios: list[float] = []
     fault_rows = None if options.no_faults else 0
     for case in cases(options.limit):
         n["cases"] += 1
@@ -219,6 +234,9 @@ def main() -> None:
         bound = lower_bound(outcome)
         if bound:
             ratios.append(outcome.schedule.makespan / bound)
+        bound = workload_bound(outcome)
+        if bound:
+            workload_ratios.append(outcome.schedule.makespan / bound)
         if len(outcome.subtasks) > 1:
             n["multi_n"] += 1
             n["multi"] += used > 1
@@ -249,6 +267,7 @@ def main() -> None:
         ("idle robot-steps per plan (mean)", mean(idle)),
         ("makespan / bound (mean)", mean(ratios)),
         ("makespan / bound (max)", f"{max(ratios):.2f}" if ratios else "n/a"),
+        ("makespan / bound with one-robot workloads (mean)", mean(workload_ratios)),
         ("injected faults that took effect", "n/a" if fault_rows is None else str(n["faults"])),
         ("  goals met without execution repair", "n/a" if fault_rows is None else str(n["without"])),
         ("  goals met with execution repair", "n/a" if fault_rows is None else str(n["with"])),

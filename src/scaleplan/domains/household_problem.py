@@ -423,8 +423,8 @@ def scoped_to_task(hp: HouseholdProblem, named: Iterable[str]) -> HouseholdProbl
     the terminal actions' arguments), or when it is a stove vessel (what a StoveBurner takes) and the goal
     heats or cooks something. Staging an object in an unnamed bowl is never needed (a counter does), and
     without the rule every pickupable object pairs with every portable receptacle: ground operators grow as
-    N² in clutter. A knife (a slicer) goes on no portable receptacle unless the task names a knife: it is put
-    down on a counter, not on the plate the slices go on.
+    N² in clutter. A knife (a slicer) goes on no portable receptacle and in nothing that opens unless the task
+    names a knife: it is put down on a counter, not on the plate the slices go on, nor in the fridge.
 
     >>> from scaleplan.robots import Robot
     >>> from scaleplan.world.scene import Scene, SceneObject
@@ -442,12 +442,13 @@ def scoped_to_task(hp: HouseholdProblem, named: Iterable[str]) -> HouseholdProbl
         keep |= {name for name, t in hp.types.items() if t in vessels}
     portable = {a.args[0] for a in p.init if a.predicate == "pickupable"}
     dropped = {a for a in p.init if a.predicate == "destination" and a.args[0] in portable and a.args[0] not in keep}
-    # a knife is put down on a counter, not on the plate the food goes on, unless the task names the knife
-    named_types = {hp.types.get(n) for n in keep}
-    if not named_types & SLICERS:
-        portable_kinds = {kind_name(hp.types[n]) for n in portable if n in hp.types}
+    # a knife is put down on a counter, not on the plate the food goes on nor in the fridge, unless the task
+    # names a knife
+    if not {hp.types.get(n) for n in keep} & SLICERS:
+        closed_in = portable | {a.args[0] for a in p.init if a.predicate == "openable"}
+        away = {kind_name(hp.types[n]) for n in closed_in if n in hp.types}
         dropped |= {a for a in p.init if a.predicate == "fits" and hp.kinds.get(a.args[0]) in SLICERS
-                    and a.args[1] in portable_kinds}
+                    and a.args[1] in away}
     problem = Problem(p.name, p.domain_name, p.objects, p.init - dropped, p.goal)
     return HouseholdProblem(problem, hp.object_ids, hp.pddl_names, hp.kinds, hp.types, hp.display,
                             hp.mass_limits, hp.force_action)
