@@ -43,6 +43,7 @@ def plan(
     planner: str = "builtin",
     sim: str = "thorsim",
     llm_timeout: float = 60.0,
+    tidy: bool | None = None,
 ) -> PlanOutcome:
     """Plan ``instruction`` (and with ``execute=True`` run it in the simulator and score it).
 
@@ -50,10 +51,12 @@ def plan(
     bedroom, bathroom), ``FloorPlanN`` (with the reference data), a scene file or a :class:`Scene`;
     ``robots`` SMART-LLM ids ("1,2,3"), a robots file, a tuple of :class:`Robot`, or None for the
     built-in team; ``llm`` "offline" (no model), "openai:MODEL" or "scripted:FILE"; ``mode``
-    "verified" (validate and repair) or "scale-plan" (the paper's method as published).
+    "verified" (validate and repair) or "scale-plan" (the paper's method as published); ``tidy`` switches
+    the tidy-up (devices off, receptacles closed, knives put back; None: on in verified mode only).
     ``outcome.write(directory)`` writes plan.json, plan.py, report.html and the rest.
     """
     request = PlanRequest(instruction=instruction, scene=scene, robots=robots, llm=llm, base_url=base_url,
-                          mode=Mode(mode), planner=planner, execute=execute, sim=sim, llm_timeout=llm_timeout)
+                          mode=Mode(mode), planner=planner, execute=execute, sim=sim, llm_timeout=llm_timeout,
+                          tidy=tidy)
     outcome, _ = plan_instruction(request)
     return outcome
