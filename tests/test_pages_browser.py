@@ -99,7 +99,8 @@ def test_plan_report_renders(browser: str, tmp_path: Path) -> None:
     dom, log = render(browser, tmp_path / "out" / "report.html", tmp_path / "plan.png")
     assert "CONSOLE" not in log, log
     assert dom.count("<svg") == 3  # Gantt chart, action graph, map
-    assert dom.count('class="step"') == 8 and 'class="strict-edge"' in dom and 'class="relaxed-edge"' in dom
+    # eight steps and the CloseObject(Fridge) of the tidy-up
+    assert dom.count('class="step"') == 9 and 'class="strict-edge"' in dom and 'class="relaxed-edge"' in dom
     assert dom.count('class="node kept"') == len(outcome.filtered.kept_actions)  # type: ignore[union-attr]
     assert dom.count('class="used-object"') >= 3 and dom.count('class="robot-start"') == 3
     assert "☑ Fridge contains Apple" in dom
