@@ -1,6 +1,6 @@
 """Plan quality beyond "the goals were met" (issue 11), over MAT2-THOR-R and built-in demo instructions.
 
-    SCALEPLAN_DATA=/work/shared/data .venv/bin/python benchmarks/plan_quality.py [--no-faults] [--limit N]
+    SCALEPLAN_DATA=/work/shared/data .venv/bin/python benchmarks/plan_quality.py [--no-faults] [--limit N] [--no-tidy]
 
 Every instruction is planned in ``verified`` mode and executed in ThorSim with execution repair off, so the
 plan is measured as written. Rows:
@@ -9,12 +9,14 @@ plan is measured as written. Rows:
 - plan.py replays: the generated script, run against a ThorSim-backed ``ai2thor`` Controller
   (:mod:`scaleplan.sim.thorsim.controller`), succeeds and fails at exactly the steps ``--execute`` did;
 - plan.py for built-in scenes that says it cannot run on real AI2-THOR;
-- plans that leave something on or open that was off or closed at the start and no goal asks for;
+- plans that leave something on or open that was off or closed at the start and neither the task's goals nor
+  the instruction's reading asks for;
 - plans acting inside a closed receptacle (a primitive on an object enclosed in a closed Fridge, Drawer, ...);
-- plans that put an instrument (Knife, ButterKnife) on the floor (DropHandObject);
+- plans that put an instrument (Knife, ButterKnife) on the floor (DropHandObject), or end with one in a hand;
 - robots used, plans using more than one robot among those with several subtasks, mean makespan, idle
   robot-steps (team size x makespan - steps), and makespan / bound, the bound being the longest subtask on its
-  fastest robot or coalition (``PlanOutcome.subtask_options``; see :func:`lower_bound`);
+  fastest robot or coalition (``PlanOutcome.subtask_options``; see :func:`lower_bound`), and the same bound raised
+  to the work a robot must do alone (:func:`workload_bound`);
 - injected faults (an action refused half way; the robot acting half way stops) recovered: goals met with
   execution repair (verified mode, 2 rounds) against without.
 
@@ -111,7 +113,8 @@ class Watch:
 
 
 def left_on_or_open(scene: Scene, final: Iterable[Mapping[str, Any]], goals: Iterable[Any]) -> list[str]:
-    wanted = {(str(getattr(g, "name", "")).lower(), str(getattr(g, "state", "") or "")) for g in goals}
+    wanted = {(str(getattr(g, "name", "")).lower(), str(getattr(getattr(g, "state", None), "value", "")))
+              for g in goals}
     start = {o.object_id: o for o in scene.objects}
     found = []
     for o in final:
@@ -134,6 +137,19 @@ def lower_bound(outcome: Any) -> int | None:
     if not options:
         return None
     return max((min(o.duration for o in opts) for opts in options.values() if opts), default=None)
+
+
+def workload_bound(outcome: Any) -> int | None:
+    """:func:`lower_bound`, or more when one robot is in every option of several subtasks (the only robot with a
+    skill): it must do all of them one after the other. The same yardstick caveat applies."""
+    options = getattr(outcome, "subtask_options", None)
+    bound = lower_bound(outcome)
+    if not options or bound is None:
+        return bound
+    robots = {r for opts in options.values() for o in opts for r in o.robots}
+    forced = [sum(min(o.duration for o in opts) for opts in options.values()
+                  if opts and all(r in o.robots for o in opts)) for r in sorted(robots)]
+    return max([bound, *forced])
 
 
 def replays(artefacts: Mapping[str, str], case: Case, records: Any) -> bool | None:
@@ -175,18 +191,21 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--no-faults", action="store_true", help="skip the fault-injection rows")
     parser.add_argument("--limit", type=int, help="at most N MAT2-THOR-R tasks")
+    parser.add_argument("--no-tidy", action="store_true", help="plan without the tidy-up stage")
     options = parser.parse_args()
+    extra = {"tidy": False} if options.no_tidy else {}
     n = {k: 0 for k in ("cases", "plans", "valid_fail", "replay_ok", "replay_n", "builtin_refuse", "builtin",
-                        "left", "inside", "floor", "multi", "multi_n", "faults", "without", "with")}
+                        "left", "inside", "floor", "knife_held", "multi", "multi_n", "faults", "without", "with")}
     robots_used: list[int] = []
     makespans: list[int] = []
     idle: list[int] = []
     ratios: list[float] = []
+    workload_ratios: list[float] = []
     fault_rows = None if options.no_faults else 0
     for case in cases(options.limit):
         n["cases"] += 1
         watch = Watch(len(case.team))
-        outcome, artefacts = plan_instruction(request(case, max_execution_repairs=0), simulator=watch)  # type: ignore[arg-type]
+        outcome, artefacts = plan_instruction(request(case, max_execution_repairs=0, **extra), simulator=watch)  # type: ignore[arg-type]
         if outcome.schedule is None or outcome.execution is None:
             continue
         n["plans"] += 1
@@ -200,11 +219,14 @@ def main() -> None:
         if not case.scene.name.startswith("FloorPlan"):
             n["builtin"] += 1
             n["builtin_refuse"] += "cannot run on real AI2-THOR" in artefacts.get("plan.py", "")
-        n["left"] += bool(left_on_or_open(case.scene, outcome.execution.final_objects, case.goals or (
-            outcome.proposal.goals if outcome.proposal is not None else ())))
+        # wanted on or open: what the task's goals or the instruction's reading ask for
+        n["left"] += bool(left_on_or_open(case.scene, outcome.execution.final_objects, (*case.goals, *(
+            outcome.proposal.goals if outcome.proposal is not None else ()))))
         n["inside"] += bool(watch.inside_closed)
         n["floor"] += any(s.skill == "DropHandObject" and s.args and s.args[0].split("|")[0] in SLICERS
                           for s in steps)
+        n["knife_held"] += any(o.get("isPickedUp") and str(o.get("objectType")) in SLICERS
+                               for o in outcome.execution.final_objects)
         used = len({s.robot for s in steps})
         robots_used.append(used)
         makespans.append(outcome.schedule.makespan)
@@ -212,6 +234,9 @@ def main() -> None:
         bound = lower_bound(outcome)
         if bound:
             ratios.append(outcome.schedule.makespan / bound)
+        bound = workload_bound(outcome)
+        if bound:
+            workload_ratios.append(outcome.schedule.makespan / bound)
         if len(outcome.subtasks) > 1:
             n["multi_n"] += 1
             n["multi"] += used > 1
@@ -235,12 +260,14 @@ def main() -> None:
         ("plans leaving something on or open", str(n["left"])),
         ("plans acting inside a closed receptacle", str(n["inside"])),
         ("plans putting a knife on the floor", str(n["floor"])),
+        ("plans ending with a knife in a robot's hand", str(n["knife_held"])),
         ("robots used per plan (mean)", mean(robots_used)),
         ("plans with several subtasks using >1 robot", f"{n['multi']}/{n['multi_n']}"),
         ("makespan (mean)", mean(makespans)),
         ("idle robot-steps per plan (mean)", mean(idle)),
         ("makespan / bound (mean)", mean(ratios)),
         ("makespan / bound (max)", f"{max(ratios):.2f}" if ratios else "n/a"),
+        ("makespan / bound with one-robot workloads (mean)", mean(workload_ratios)),
         ("injected faults that took effect", "n/a" if fault_rows is None else str(n["faults"])),
         ("  goals met without execution repair", "n/a" if fault_rows is None else str(n["without"])),
         ("  goals met with execution repair", "n/a" if fault_rows is None else str(n["with"])),

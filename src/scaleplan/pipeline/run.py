@@ -64,6 +64,7 @@ from scaleplan.pipeline.relevance import GroundedTask, filter_task, ground_propo
 from scaleplan.pipeline.repair import repair, validate
 from scaleplan.pipeline.request import Filtering, PlanRequest
 from scaleplan.pipeline.subplans import SubtaskSolver, restricted_problem
+from scaleplan.pipeline.tidy import tidy_stage
 from scaleplan.planners.fast_downward import sas_plan_text
 from scaleplan.robots import Team, parse_team
 from scaleplan.schedule import Schedule
@@ -116,6 +117,8 @@ def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
         integrated = run.stage(Stage.INTEGRATE, stages.integrate, job, parts, allocation, grounded, filtered)
         run.note(*integrated.notes)
         checked = run.stage(Stage.VALIDATE, stages.validate, job, parts, integrated.timed, grounded, filtered)
+        if request.tidy_used and checked.validation.valid:
+            checked = run.stage(Stage.VALIDATE, _tidy, job, run, checked, grounded, filtered, proposal)
         run.record(timed_plan=checked.timed, validation=checked.validation, repairs=checked.repairs)
         schedule = run.stage(Stage.TRANSLATE, to_schedule, grounded.hp, checked.timed)
         steps = step_subtasks(grounded.hp, checked.timed)
@@ -362,6 +365,17 @@ def _repair(job: Job, parts: Decomposition, timed: tuple[TimedAction, ...], grou
 def _validate_as_written(job: Job, parts: Decomposition, timed: tuple[TimedAction, ...], grounded: GroundedTask,
                          filtered: FilteredProblem) -> Checked:
     return Checked(timed, validate(job.domain, grounded.hp, timed))
+
+
+def _tidy(job: Job, run: _Run, checked: Checked, grounded: GroundedTask, filtered: FilteredProblem,
+          proposal: Proposal) -> Checked:
+    """Devices switched off, receptacles closed, knives put back (``pipeline/tidy.py``), revalidated."""
+    request = job.request
+    tidied = tidy_stage(job.domain, filtered, grounded.hp, checked.timed, checked.validation,
+                        (*request.goals, *proposal.goals), planner=request.planner, timeout=request.planner_timeout)
+    run.record(tidy=tidied.report)
+    run.keep(tidied.artefacts)
+    return replace(checked, timed=tidied.timed, validation=tidied.validation)
 
 
 def _translate(job: Job, proposal: Proposal, checked: Checked, schedule: Schedule,
