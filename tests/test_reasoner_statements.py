@@ -66,9 +66,10 @@ def test_real_words_and_nonsense_stay_as_written(word: str) -> None:
     assert spelled(word) == word
 
 
-def test_a_misspelt_instruction_is_read() -> None:
-    assert goals("can sum1 wash teh mug then stik it in the cabnet", kitchen()) == [
-        "Mug is CLEANED", "Cabinet contains Mug"]
+def test_a_misspelt_instruction_is_read_and_the_corrections_are_noted() -> None:
+    reading = interpret("can sum1 wash teh mug then stik it in the cabnet", kitchen(), similarity=StringSimilarity())
+    assert [str(g) for g in reading.goals] == ["Mug is CLEANED", "Cabinet contains Mug"]
+    assert "'cabnet' read as 'cabinet' (spelling)" in reading.notes
 
 
 def test_a_state_that_already_holds_is_read_as_its_opposite_wanted() -> None:

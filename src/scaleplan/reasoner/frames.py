@@ -254,6 +254,18 @@ def normalise(text: str) -> str:
     return _WORD.sub(word, text)
 
 
+def corrections(text: str) -> list[str]:
+    """Notes for the misspelt words :func:`normalise` puts right ("'cabnet' read as 'cabinet'")."""
+    informal = vocabulary().informal
+    out = []
+    for match in _WORD.finditer(text):
+        for part in match.group(0).split("-"):
+            right = spelled(part) if part.lower() not in informal else part
+            if right != part:
+                out.append(f"'{part}' read as '{right}' (spelling)")
+    return list(dict.fromkeys(out))
+
+
 def read_frames(text: str, similar_verb: Callable[[str], str | None] | None = None) -> list[Frame]:
     """The instruction's frames, in text order. ``similar_verb`` maps an unknown verb to a known one."""
     frames: list[Frame] = []
@@ -456,15 +468,15 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
                 # the request's own verb, parsed inside the clause ("the pen sitting on the dresser belong in
                 # a drawer") stays out of it
                 inside = {t.i for t in token.subtree}
-                keep = {predicate.i} | {t.i for t in predicate.subtree if t.i > predicate.i} \
-                    if predicate.i in inside else set()
+                owns_request = predicate.i in inside
+                keep = {predicate.i} | {t.i for t in predicate.subtree if t.i > predicate.i} if owns_request else set()
                 places = [p for p in places if p.i not in keep]
                 if len(places) >= 2 and (not goal_pps or head.dep_ == "conj") and _placing(lemma):
                     keep |= {t.i for t in places[-1].subtree}  # "the knife that is on the counter in the drawer"
                     goal_pps = goal_pps if goal_pps else [places[-1]]
                 drop.update(t.i for t in token.subtree if t.i not in keep)
                 if place is not None and place.i not in keep:
-                    locatives.append(_locative(head, place, stop=predicate.i if keep else None))
+                    locatives.append(_locative(head, place, stop=predicate.i if owns_request else None))
         elif token.dep_ == "prep" and _is_goal_prep(token) and token not in goal_pps and \
                 head.dep_ != "pobj" and any(c.dep_ == "pobj" for c in token.children) and \
                 not (head.dep_ == "conj" and _placing(lemma)):  # "... and the watch in the box": a gapped place
@@ -805,8 +817,8 @@ def verb_similarity() -> Callable[[str], str | None]:
         if len(word) < 3 or not word.isalpha():
             return None
         best = max(verbs, key=lambda v: (string_score(word, v), v))
-        if string_score(word, best) >= VERB_STRING_THRESHOLD:
-            return best
+        if len(word) >= 4 and string_score(word, best) >= VERB_STRING_THRESHOLD:
+            return best  # a slip of a short word is too often another word ("die" is no "dice")
         if not embeddings.available():
             return None
         vectors = embeddings.embed((f"to {word}", *(f"to {v}" for v in verbs)))

@@ -32,12 +32,13 @@ from scaleplan.reasoner.discourse import (
     resolve_pronoun,
     reverse_links,
 )
-from scaleplan.reasoner.frames import Frame, read_frames
+from scaleplan.reasoner.frames import Frame, corrections, read_frames
 from scaleplan.reasoner.frames import verb_similarity as _verb_similarity
 from scaleplan.reasoner.frames import vocabulary as frame_words
 from scaleplan.reasoner.goal_actions import actions_for_goals, present_types
 from scaleplan.reasoner.lexicon import (
     DESTINATION_WORDS,
+    INTERJECTIONS,
     NEAR_WORDS,
     PHRASAL,
     PHRASAL_ONLY,
@@ -48,6 +49,7 @@ from scaleplan.reasoner.lexicon import (
 )
 from scaleplan.reasoner.mentions import ObjectGroup, ObjectReader, ObjectReading
 from scaleplan.reasoner.nouns import SYNONYMS, NounIndex, names_object, split_camel
+from scaleplan.reasoner.parse import MAX_CHARS
 from scaleplan.reasoner.reading import ClauseReading, Interpretation, Ordering
 from scaleplan.reasoner.realize import realize, unique
 from scaleplan.reasoner.similarity import Similarity, default_similarity
@@ -72,7 +74,7 @@ _SUBJECT_SKIP = frozenset({"please", "also", "now", "kindly", "go", "just", "you
                            "robot", "robots", "should", "must", "will", "i", "want", "need", "lets", "let", "us",
                            "me", "we", "carefully", "quickly", "immediately", "then", "and", "to", "try", "help",
                            "time", "it", "is", "the", "one", "two", "three", "four", "five", "all", "both", "each",
-                           "of", "them", "team", "someone", "somebody", "sure", "make"})
+                           "of", "them", "team", "someone", "somebody", "sure", "make"}) | INTERJECTIONS
 
 
 def _scene_parts(scene_types: Sequence[str] | Scene) -> tuple[tuple[str, ...], Counter[str]]:
@@ -113,6 +115,7 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
     if len(text) > 20000:
         notes.append("instruction is very long; only its first 2000 words were read")
     frames = read_frames(text, _verb_similarity())
+    notes += corrections(text[:MAX_CHARS])
     parents = _all_parents(scene_types)
     raw = _with_purposes(_clauses([_choose_reading(f, reader, parents, notes) for f in frames]))
     notes += [n for f in frames for n in f.notes]

@@ -234,11 +234,13 @@ class Lexicon:
     fillers: frozenset[str]
     adjectives: frozenset[str]
     dirt_words: frozenset[str]
+    interjections: frozenset[str]
     opposite_states: Mapping[GoalState, GoalState]
 
 
 _WORD_SETS = ("phrasal_only", "destination_words", "source_words", "all_words", "any_words", "near_words", "liquids",
-              "pronouns", "sequential_words", "parallel_words", "fillers", "adjectives", "dirt_words")
+              "pronouns", "sequential_words", "parallel_words", "fillers", "adjectives", "dirt_words",
+              "interjections")
 
 
 def load_vocabulary(text: str | None = None, *, source: str = "vocabulary.yaml") -> Lexicon:
@@ -300,6 +302,8 @@ PARALLEL_WORDS: frozenset[str] = _LEXICON.parallel_words
 FILLERS: frozenset[str] = _LEXICON.fillers
 #: Adjectives that do not change the object type.
 ADJECTIVES: frozenset[str] = _LEXICON.adjectives
+#: Words that open a request without being part of it ("yo, can you ...").
+INTERJECTIONS: frozenset[str] = _LEXICON.interjections
 #: Words saying a thing is dirty ("filthy", "covered in ..."), in a statement of how things are.
 DIRT_WORDS: frozenset[str] = _LEXICON.dirt_words
 #: A state said to hold -> the state a person saying so wants instead ("it's stone cold": hot).

@@ -20,6 +20,7 @@ from scaleplan.reasoner.lexicon import (
     ANY_WORDS,
     DESTINATION_WORDS,
     FILLERS,
+    INTERJECTIONS,
     LIQUIDS,
     PRONOUNS,
     SOURCE_WORDS,
@@ -40,8 +41,8 @@ PART_WORDS: frozenset[str] = frozenset(
 )
 _PLURAL_UNITS = frozenset({"rolls", "bars", "packs", "packets", "bunches", "heads", "bottles", "boxes"})
 _SEPARATORS = frozenset({"and", "or", ",", "plus", "as", "well"})
-_IGNORABLE = (FILLERS | ADJECTIVES | frozenset(STATE_WORDS) | PIECE_WORDS | ALL_WORDS | ANY_WORDS | PRONOUNS
-              | DESTINATION_WORDS | SOURCE_WORDS | PART_WORDS | _SEPARATORS | LIQUIDS
+_IGNORABLE = (FILLERS | INTERJECTIONS | ADJECTIVES | frozenset(STATE_WORDS) | PIECE_WORDS | ALL_WORDS | ANY_WORDS
+              | PRONOUNS | DESTINATION_WORDS | SOURCE_WORDS | PART_WORDS | _SEPARATORS | LIQUIDS
               | frozenset({"same", "one", "ones", "of", "sure", "only", "again", "away", "back", "out", "place",
                            "where", "belong", "belongs", "if", "when", "not", "no", "than", "more", "many", "few",
                            "couple", "pair", "dozen", "both", "single", "x", "robot", "water", "once", "before",

@@ -139,7 +139,10 @@ fillers: [the, a, an, please, kindly, can, could, would, you, robot, robots, i, 
           re, ve, ll, m, d, s, t, today, tonight, soon, already, still, really, right, afterwards,
           day, days, week, weeks, hour, hours, minute, minutes, morning, evening, afternoon, ago, yesterday,
           tomorrow, weekend, ages, rather, instead, was, were, am, year, years, month, months,
-          lol, haha, ok, okay]
+          lol, haha, listen, honestly, basically, literally]
+
+# Words that open a request without being part of it ("yo, can you ...", "oh, and put ...").
+interjections: [yo, hey, hi, hello, hiya, oi, um, erm, uh, ah, oh, aw, ok, okay, right, so, well, alright]
 # Adjectives that do not change the object type.
 adjectives: [red, green, yellow, blue, white, black, brown, orange, purple, pink, grey, gray, silver, golden, big,
              small, large, little, tiny, huge, new, old, dirty, clean, fresh, ripe, raw, whole, entire, nearby, nearest,
