@@ -17,6 +17,7 @@ from collections.abc import Iterable, Sequence
 
 from scaleplan.graph.action_graph import fluent_predicates
 from scaleplan.pddl.model import EQUALITY, ROOT_TYPE, ActionSchema, Atom, Domain, Literal, Problem, TypedName
+from scaleplan.planners.reachability import supported_actions
 
 _OBJECTS = "?objects"  # a read of the relevant-object set (no predicate is called that)
 
@@ -98,8 +99,11 @@ class Relevance:
         self.fluents = fluent_predicates(domain)
         self.adders: dict[str, list[tuple[ActionSchema, Atom]]] = defaultdict(list)
         self.deleters: dict[str, list[tuple[ActionSchema, Atom]]] = defaultdict(list)
+        # Achievers come from the schemas that can apply at all: a joint lift needs (lifts-together ...) facts,
+        # and without them the pair schemas (and what they alone would need) are never followed.
+        supported = {s.name for s in supported_actions(domain.actions, self.index.by_predicate.keys())}
         for schema in sorted(domain.actions, key=lambda a: a.name):
-            if schemas is not None and schema.name not in schemas:
+            if schema.name not in supported or (schemas is not None and schema.name not in schemas):
                 continue
             for atom in schema.add_effects:
                 self.adders[atom.predicate].append((schema, atom))
@@ -108,6 +112,8 @@ class Relevance:
         self._of_type: dict[str, tuple[str, ...]] = {}
         self._is_sub: dict[tuple[str, str], bool] = {}
         self._static_ok: dict[tuple[object, ...], dict[str, bool]] = {}
+        self._statics: dict[str, tuple[tuple[Literal, tuple[str, ...]], ...]] = {}
+        self._rejected: set[tuple[str, tuple[str, ...]]] = set()
         self.actions: dict[tuple[str, tuple[str, ...]], ActionSchema] = {}
         self.objects: set[str] = set()
         self.needed_pos: set[Atom] = set()
@@ -116,11 +122,13 @@ class Relevance:
         self.fresh: list[Literal] = []
         self.actors: frozenset[str] = frozenset()
         self._uses: dict[str, dict[str, tuple[tuple[Atom, ...], tuple[Atom, ...]]]] = {}
-        self.added_by: dict[tuple[str, str], list[Atom]] = defaultdict(list)
-        # An expansion depends on the kept state only through the added atoms of the predicates it read
-        # (and the relevant objects); it is redone only when one of those changed.
-        self.reads: set[str] = set()
-        self.done: dict[tuple[object, ...], tuple[tuple[str, int], ...]] = {}
+        self.added_by: dict[tuple[str, ...], list[Atom]] = defaultdict(list)
+        # An expansion depends on the kept state only through the added atoms it read (per predicate, or per
+        # predicate and object when the pattern bound one) and the relevant objects; it is redone only when
+        # one of those grew since it was read. The sizes are taken when first read: atoms the expansion adds
+        # to what it read itself make it run again.
+        self.reads: dict[tuple[str, ...], int] = {}
+        self.done: dict[tuple[object, ...], tuple[tuple[tuple[str, ...], int], ...]] = {}
 
     # --- objects and types ---
     def is_subtype(self, obj: str, type_name: str) -> bool:
@@ -148,15 +156,11 @@ class Relevance:
     def add_action(self, schema: ActionSchema, binding: dict[str, str]) -> None:
         args = tuple(binding[p.name] for p in schema.parameters)
         key = (schema.name, args)
-        if key in self.actions:
+        if key in self.actions or key in self._rejected:
             return
-        pres = [Literal(bind(lit.atom, binding), lit.positive) for lit in schema.preconditions]
-        for lit in pres:  # statics and equality are decided by the initial state alone
-            if lit.atom.predicate == EQUALITY:
-                if (lit.atom.args[0] == lit.atom.args[1]) != lit.positive:
-                    return
-            elif lit.atom.predicate not in self.fluents and (lit.atom in self.init) != lit.positive:
-                return
+        if not self._statics_hold(schema, binding):  # statics and equality are decided by the initial state alone
+            self._rejected.add(key)
+            return
         self.actions[key] = schema
         self.objects.update(a for a in args if a not in self.constants)
         for atom in schema.add_effects:
@@ -165,9 +169,9 @@ class Relevance:
                 self.added[bound.predicate].add(bound)
                 for a in set(bound.args):
                     self.added_by[(bound.predicate, a)].append(bound)
-        for lit in pres:
+        for lit in schema.preconditions:
             if lit.atom.predicate in self.fluents:
-                self.need(lit)
+                self.need(Literal(bind(lit.atom, binding), lit.positive))
 
     def need(self, lit: Literal) -> None:
         needed = self.needed_pos if lit.positive else self.needed_neg
@@ -254,11 +258,10 @@ class Relevance:
             for f in fluents:
                 positions = [i for i, a in enumerate(f.args) if a == var]
                 preferred.update(a.args[i] for a in self.index.matching(f) for i in positions)
-                self.reads.add(f.predicate)
                 preferred.update(a.args[i] for a in self._added_matching(f) for i in positions)
             values = sorted(o for o in preferred if o in self.types and static_ok(o))
         else:
-            self.reads.add(_OBJECTS)
+            self._read((_OBJECTS,))
             values = sorted(o for o in self.objects if static_ok(o))
         if values or (restricted and (fluents or waiting)):
             return values
@@ -270,7 +273,7 @@ class Relevance:
         else:
             pool = self.of_type(param.type)
         allowed = [o for o in pool if o in self.types and static_ok(o)]
-        self.reads.add(_OBJECTS)  # which of them are already relevant matters to the representatives
+        self._read((_OBJECTS,))  # which of them are already relevant matters to the representatives
         return allowed if param.name in self.actors else self.representatives(allowed)
 
     def representatives(self, objects: list[str]) -> list[str]:
@@ -327,13 +330,21 @@ class Relevance:
 
     def _added_matching(self, pattern: Atom) -> list[Atom]:
         bound = [a for a in pattern.args if not a.startswith("?")]
-        pool: Iterable[Atom] = (
-            self.added_by.get((pattern.predicate, bound[0]), ()) if bound else self.added.get(pattern.predicate, ())
-        )
+        key = (pattern.predicate, bound[0]) if bound else (pattern.predicate,)
+        self._read(key)
+        pool: Iterable[Atom] = self.added_by.get(key, ()) if bound else self.added.get(pattern.predicate, ())
         return [a for a in pool if _agrees(pattern, a)]
 
-    def _size(self, key: str) -> int:
-        return len(self.objects) if key == _OBJECTS else len(self.added.get(key, ()))
+    def _read(self, key: tuple[str, ...]) -> None:
+        if key not in self.reads:
+            self.reads[key] = self._size(key)
+
+    def _size(self, key: tuple[str, ...]) -> int:
+        if key[0] == _OBJECTS:
+            return len(self.objects)
+        if len(key) == 1:
+            return len(self.added.get(key[0], ()))
+        return len(self.added_by.get(key, ()))
 
     def _expand_once(
         self, key: tuple[object, ...], schema: ActionSchema, binding: dict[str, str], *, restricted: bool
@@ -342,10 +353,11 @@ class Relevance:
         if previous is not None and all(self._size(k) == size for k, size in previous):
             return
         outer = self.reads
-        self.reads = set()
+        self.reads = {}
         self.expand(schema, binding, restricted=restricted)
-        self.done[key] = tuple((k, self._size(k)) for k in sorted(self.reads))
-        outer |= self.reads
+        self.done[key] = tuple(self.reads.items())
+        for k, size in self.reads.items():
+            outer.setdefault(k, size)
         self.reads = outer
 
     def _expand_achiever(self, schema: ActionSchema, effect: Atom, atom: Atom, *, restricted: bool) -> None:
@@ -357,32 +369,60 @@ class Relevance:
             elif pattern != value:
                 return
         param_types = {p.name: p.type for p in schema.parameters}
-        if all(self.is_subtype(v, param_types[k]) for k, v in binding.items()):
+        if all(self.is_subtype(v, param_types[k]) for k, v in binding.items()) and self._statics_hold(schema, binding):
             self._expand_once((schema.name, effect, atom, restricted), schema, binding, restricted=restricted)
+
+    def _statics_hold(self, schema: ActionSchema, binding: dict[str, str]) -> bool:
+        """Do the static and equality preconditions that ``binding`` grounds hold? (A putobject-slot into a
+        counter fails on ``(single-slot ?p)`` before any robot or kind is tried for it.)"""
+        statics = self._statics.get(schema.name)
+        if statics is None:
+            statics = self._statics[schema.name] = tuple(
+                (lit, tuple(a for a in lit.atom.args if a.startswith("?")))
+                for lit in schema.preconditions if lit.atom.predicate not in self.fluents)
+        init = self.init
+        for lit, variables in statics:
+            if not all(v in binding for v in variables):
+                continue
+            atom = lit.atom
+            if atom.predicate == EQUALITY:
+                left, right = (binding.get(a, a) for a in atom.args)
+                if (left == right) != lit.positive:
+                    return False
+            elif (bind(atom, binding) in init) != lit.positive:
+                return False
+        return True
 
     def reachable(self) -> list[tuple[str, tuple[str, ...]]]:
         """Relevant ground actions that relaxed reachability from the initial state allows (sorted)."""
         reached = set(self.init)
-        pending = sorted(self.actions)
+        keys = sorted(self.actions)
+        effects: list[list[Atom]] = []
+        missing: list[int] = []
+        waiting: dict[Atom, list[int]] = defaultdict(list)
+        ready: list[int] = []
+        for i, key in enumerate(keys):  # each action waits for its positive preconditions not reached yet
+            schema = self.actions[key]
+            binding = dict(zip((p.name for p in schema.parameters), key[1], strict=True))
+            effects.append([bind(a, binding) for a in schema.add_effects])
+            unmet = {bind(lit.atom, binding) for lit in schema.preconditions
+                     if lit.positive and lit.atom.predicate != EQUALITY} - reached
+            missing.append(len(unmet))
+            for atom in unmet:
+                waiting[atom].append(i)
+            if not unmet:
+                ready.append(i)
         kept: list[tuple[str, tuple[str, ...]]] = []
-        progress = True
-        while progress:
-            progress = False
-            rest = []
-            for key in pending:
-                schema = self.actions[key]
-                binding = dict(zip((p.name for p in schema.parameters), key[1], strict=True))
-                if all(
-                    bind(lit.atom, binding) in reached
-                    for lit in schema.preconditions
-                    if lit.positive and lit.atom.predicate != EQUALITY
-                ):
-                    kept.append(key)
-                    reached.update(bind(a, binding) for a in schema.add_effects)
-                    progress = True
-                else:
-                    rest.append(key)
-            pending = rest
+        while ready:
+            i = ready.pop()
+            kept.append(keys[i])
+            for atom in effects[i]:
+                if atom not in reached:
+                    reached.add(atom)
+                    for j in waiting.pop(atom, ()):
+                        missing[j] -= 1
+                        if not missing[j]:
+                            ready.append(j)
         return sorted(kept)
 
 

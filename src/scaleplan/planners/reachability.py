@@ -23,7 +23,7 @@ from __future__ import annotations
 import math
 import time
 from collections import defaultdict
-from collections.abc import Iterator
+from collections.abc import Collection, Iterator
 
 from scaleplan.errors import PlanningTimeoutError
 from scaleplan.pddl.model import EQUALITY, ROOT_TYPE, ActionSchema, Atom, Domain, Problem
@@ -59,19 +59,22 @@ def supported_schemas(domain: Domain, problem: Problem) -> Domain:
     that no object needs still costs it every mutex group. Plans are unchanged: the removed schemas have
     no ground instance.
     """
-    present = {a.predicate for a in problem.init}
-    actions = domain.actions
+    actions = supported_actions(domain.actions, {a.predicate for a in problem.init})
+    if len(actions) == len(domain.actions):
+        return domain
+    return Domain(domain.name, domain.requirements, domain.types, domain.constants, domain.predicates, actions)
+
+
+def supported_actions(actions: tuple[ActionSchema, ...], present: Collection[str]) -> tuple[ActionSchema, ...]:
+    """The schemas of :func:`supported_schemas`, given the predicates ``present`` in the initial state."""
     while True:
         added = {a.predicate for s in actions for a in s.add_effects}
         kept = tuple(s for s in actions if all(
             lit.atom.predicate in present or lit.atom.predicate in added or lit.atom.predicate == EQUALITY
             for lit in s.preconditions if lit.positive))
         if len(kept) == len(actions):
-            break
+            return actions
         actions = kept
-    if len(actions) == len(domain.actions):
-        return domain
-    return Domain(domain.name, domain.requirements, domain.types, domain.constants, domain.predicates, actions)
 
 
 def terms_of(atom: Atom, position: dict[str, int]) -> tuple[Term, ...]:
