@@ -67,6 +67,14 @@ def test_a_time_limit_returns_the_best_found_with_its_gap(monkeypatch: pytest.Mo
     assert stopped.lower_bound <= finished.makespan <= stopped.makespan
 
 
+def test_the_root_bound_counts_subtasks_as_indivisible() -> None:
+    # 16 subtasks of 4 steps on 3 robots: some robot does 6 of them, so 24, not the workload bound 64 / 3 -> 22
+    tasks = tuple(AllocationTask(f"t{i}") for i in range(16))
+    options = {t.id: tuple(Option((r,), 4) for r in TEAM) for t in tasks}
+    stopped = allocate(tasks, options, TEAM, time_limit=0.0)
+    assert stopped.makespan == 24 and stopped.lower_bound == 24 and stopped.gap == 0.0
+
+
 def test_interchangeable_robots_scale_past_the_old_enumeration_cliff() -> None:
     team = tuple(f"r{i}" for i in range(30))
     tasks = tuple(AllocationTask(f"t{i}", (f"t{i - 1}",) if i % 4 == 3 else ()) for i in range(24))

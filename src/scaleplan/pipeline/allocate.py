@@ -11,8 +11,9 @@ subtask starts when its dependencies are done and all its robots are free; the
 makespan is the last end time. The best assignment (for that order) is found by
 depth-first branch and bound: a greedy earliest-finish schedule is the first
 incumbent, and a partial assignment is cut when a lower bound on its makespan (the
-critical path of the rest with shortest options and current robot free times, and
-the remaining robot-time spread over the team) cannot beat it. Interchangeable robots
+critical path of the rest with shortest options and current robot free times, the
+remaining robot-time spread over the team, and the earliest time by which the robots
+can finish that many indivisible subtasks) cannot beat it. Interchangeable robots
 (swapping them maps every option set onto itself) that are free at the same time
 are one choice, not several. Ties prefer fewer robots in total, then robots earlier
 in the team (exactly as trying every assignment would), so results are deterministic.
@@ -30,6 +31,7 @@ optimal it can be.
 
 from __future__ import annotations
 
+import heapq
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
@@ -212,6 +214,14 @@ class _BranchAndBound:
         self.shortest = [min(o.duration for o in c) for c in choices]
         self.least_work = [min(o.duration * len(o.robots) for o in c) for c in choices]
         self.robots = sorted(classes)
+        # per depth, per robot: the shortest duration of any option it is in among the subtasks from there on
+        self.least_from: list[dict[str, int]] = [{} for _ in range(len(choices) + 1)]
+        for i in range(len(choices) - 1, -1, -1):
+            least = dict(self.least_from[i + 1])
+            for o in choices[i]:
+                for r in o.robots:
+                    least[r] = min(least.get(r, o.duration), o.duration)
+            self.least_from[i] = least
         self.root_bound = 0
 
     def bound(self, depth: int, end: list[int], free: Mapping[str, int], makespan: int) -> int:
@@ -226,7 +236,22 @@ class _BranchAndBound:
         if self.robots:
             busy = sum(free.get(r, 0) for r in self.robots) + sum(self.least_work[depth:])
             best = max(best, -(-busy // len(self.robots)))
-        return best
+        return max(best, self._slots(depth, free))
+
+    def _slots(self, depth: int, free: Mapping[str, int]) -> int:
+        """Subtasks are not divisible: each remaining one keeps one of its robots busy for at least that robot's
+        shortest duration among them, one after another, so they end no sooner than the earliest times at
+        which the robots could have finished that many (16 subtasks of 4 steps on 3 robots: 24, not 22)."""
+        remaining = len(self.ordered) - depth
+        least = self.least_from[depth]
+        if not remaining or not least or 0 in least.values():
+            return 0
+        ends = [(free.get(r, 0) + d, d) for r, d in least.items()]
+        heapq.heapify(ends)
+        for _ in range(remaining - 1):
+            end, d = ends[0]
+            heapq.heapreplace(ends, (end + d, d))
+        return ends[0][0]
 
     def run(self, incumbent: list[Option], deadline: float) -> tuple[list[Option], bool]:
         """(the best assignment found, whether the search finished)."""
