@@ -20,7 +20,7 @@ unreachable from it), without the grounding.
 from __future__ import annotations
 
 from collections.abc import Collection, Iterable, Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 from scaleplan.errors import InputError
 from scaleplan.pddl.model import Atom, Domain, Literal, Problem
@@ -32,7 +32,7 @@ from scaleplan.planners.grounding import (
     static_predicates,
     substitute,
 )
-from scaleplan.planners.heuristics import BitTask, SuccessorGenerator
+from scaleplan.planners.heuristics import BitTask, RelaxedExploration, SuccessorGenerator
 from scaleplan.planners.registry import PLANNERS, PlanResult
 from scaleplan.planners.search import BuiltinPlanner, Searched, search_bits
 
@@ -101,7 +101,7 @@ class SubtaskSolver:
         self._task: GroundTask | None = None
         self._reached: frozenset[Atom] = frozenset()
         self._static = static_predicates(domain)
-        self._by_robots: dict[frozenset[str], tuple[BitTask, SuccessorGenerator]] = {}
+        self._by_robots: dict[frozenset[str], _Encoded] = {}
         self._robots_of: tuple[frozenset[str], ...] = ()
 
     def _grounded(self, deadline: float) -> GroundTask:
@@ -130,10 +130,10 @@ class SubtaskSolver:
         if encoded is None:  # one encoding per set of robots; each call brings its own state and goal
             ops = tuple(op for op, used in zip(full.operators, self._robots_of, strict=True) if used <= chosen)
             bits = BitTask.encode(GroundTask(full.init, frozenset(), frozenset(), ops))
-            encoded = self._by_robots[chosen] = (bits, SuccessorGenerator(bits))
-        bits, successors = encoded
+            encoded = self._by_robots[chosen] = _Encoded(bits, SuccessorGenerator(bits), RelaxedExploration(bits),
+                                                         {atom: i for i, atom in enumerate(bits.fluents)})
+        bits, successors, index = encoded.bits, encoded.successors, encoded.index
         pos, neg, impossible = split_goal(tuple(goal), full.init, self._reached, self._static)
-        index = {atom: i for i, atom in enumerate(bits.fluents)}
         # A goal atom no operator touches keeps its value from the state: met, or never met.
         unmet = tuple(Literal(a) for a in sorted(pos) if a not in index and a not in state)
         unmet += tuple(Literal(a, positive=False) for a in sorted(neg) if a not in index and a in state)
@@ -142,8 +142,20 @@ class SubtaskSolver:
         task = replace(bits, init=_mask(index[a] for a in state if a in index),
                        goal_pos=_mask(index[a] for a in pos if a in index),
                        goal_neg=_mask(index[a] for a in neg if a in index))
-        plan, expanded = search_bits(task, algorithm=engine.algorithm, successors=successors, deadline=deadline)
+        plan, expanded = search_bits(task, algorithm=engine.algorithm, successors=successors,
+                                     relaxed=encoded.relaxed, deadline=deadline)
         return plan, expanded, len(bits.actions), ()
+
+
+@dataclass(frozen=True)
+class _Encoded:
+    """The operators of one set of robots, encoded once: bit task, successor generator, relaxed exploration
+    and the index of its fluents."""
+
+    bits: BitTask
+    successors: SuccessorGenerator
+    relaxed: RelaxedExploration
+    index: dict[Atom, int]
 
 
 def _mask(indices: Iterable[int]) -> int:

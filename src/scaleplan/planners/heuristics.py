@@ -21,6 +21,7 @@ the goal is unreachable even in the relaxation, which proves a dead end.
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 
 from scaleplan.pddl.model import Atom
@@ -140,7 +141,7 @@ class RelaxedExploration:
         for _, neg, _, _ in task.facts:
             negated.update(neg)
         self.negated = sorted(negated)  # fluents with a "not" fact, which is fact n + position
-        not_fact = {f: n + j for j, f in enumerate(self.negated)}
+        self._not_fact = not_fact = {f: n + j for j, f in enumerate(self.negated)}
         self.n_fluents = n
         self.n_facts = n + len(self.negated)
         self.pre_of_op: list[list[int]] = []
@@ -158,6 +159,16 @@ class RelaxedExploration:
                 self.zero_pre.append(op)
         self.pre_count = [len(p) for p in self.pre_of_op]
         self.goal_facts = set_bits(task.goal_pos) + [not_fact[f] for f in set_bits(task.goal_neg)]
+
+    def for_goal(self, task: BitTask) -> RelaxedExploration:
+        """The exploration of ``task``, which has this one's operators and another goal: the operator tables
+        are shared (a solver searching one operator set for many goals builds them once)."""
+        negative = set_bits(task.goal_neg)
+        if not all(f in self._not_fact for f in negative):
+            return RelaxedExploration(task)  # a negative goal no operator precondition has: another fact set
+        other = copy.copy(self)
+        other.goal_facts = set_bits(task.goal_pos) + [self._not_fact[f] for f in negative]
+        return other
 
     def _explore(self, state: int) -> tuple[list[int], list[int], dict[int, int]] | None:
         """(fact layers, fact supporters, op -> layer), or None when the goal is relaxed-unreachable."""

@@ -52,11 +52,13 @@ def search(task: GroundTask, *, algorithm: SearchName = "gbfs",
 
 
 def search_bits(bits: BitTask, *, algorithm: SearchName = "gbfs", successors: SuccessorGenerator | None = None,
+                relaxed: RelaxedExploration | None = None,
                 deadline: float | None = None) -> tuple[tuple[GroundAction, ...] | None, int]:
     """:func:`search` on an encoded task (callers that search one operator set from many states and goals
-    encode it once and pass its successor generator)."""
+    encode it once and pass its successor generator and relaxed exploration, see
+    :meth:`RelaxedExploration.for_goal`)."""
     successors = successors or SuccessorGenerator(bits)
-    relaxed = RelaxedExploration(bits)
+    relaxed = relaxed.for_goal(bits) if relaxed is not None else RelaxedExploration(bits)
     try:
         if algorithm == "astar":
             return _astar(bits, successors, relaxed, deadline)
