@@ -23,6 +23,7 @@ from collections.abc import Collection, Iterable, Sequence
 from dataclasses import dataclass, replace
 
 from scaleplan.errors import InputError
+from scaleplan.graph.filtering import filter_problem
 from scaleplan.pddl.model import Atom, Domain, Literal, Problem
 from scaleplan.planners.grounding import (
     GroundAction,
@@ -86,6 +87,14 @@ def solve_subtask(domain: Domain, problem: Problem, state: State, robots: Collec
 class SubtaskSolver:
     """:func:`solve_subtask` for many calls on one problem, grounded once (see the module docstring).
 
+    Each call is first searched on its *scope*: the problem from the call's state cut down to the objects its
+    goal needs (the relevance closure of :func:`~scaleplan.graph.filtering.filter_problem` from the initial
+    state, once per goal), every robot and what the chosen robots are at or hold. One job's filtered problem
+    holds every goal's objects, and a put can take any of them to any destination, so its grounding grows
+    with the square of the number of goals; a scope holds one goal's. A plan of the scope is a plan of the
+    filtered problem (a subset of its objects, the same state); when the scope finds none, the call is
+    searched on the whole filtered problem, grounded once.
+
     Planners other than the built-in ones (Fast Downward) get the restricted problem, as before.
     """
 
@@ -98,22 +107,10 @@ class SubtaskSolver:
         self.all_robots = frozenset(all_robots)
         self.planner = planner
         self.timeout = timeout
-        self._task: GroundTask | None = None
-        self._reached: frozenset[Atom] = frozenset()
         self._static = static_predicates(domain)
-        self._by_robots: dict[frozenset[str], _Encoded] = {}
-        self._robots_of: tuple[frozenset[str], ...] = ()
-
-    def _grounded(self, deadline: float) -> GroundTask:
-        if self._task is None:
-            task = ground(self.domain, self.problem, deadline=deadline)
-            reached = set(task.init)
-            for op in task.operators:
-                reached |= op.add
-            self._task, self._reached = task, frozenset(reached)
-            self._robots_of = tuple(frozenset(a for a in op.action.args if a in self.all_robots)
-                                    for op in task.operators)
-        return self._task
+        self._full: _Grounding | None = None
+        self._needed: dict[tuple[Literal, ...], frozenset[str] | None] = {}
+        self._scopes: dict[tuple[frozenset[str], State], _Grounding] = {}
 
     def solve(self, state: State, robots: Collection[str], goal: Sequence[Literal]) -> PlanResult:
         engine = PLANNERS[self.planner]
@@ -125,15 +122,63 @@ class SubtaskSolver:
 
     def _search(self, engine: BuiltinPlanner, state: State, chosen: frozenset[str], goal: Sequence[Literal],
                 deadline: float) -> Searched:
-        full = self._grounded(deadline)
-        encoded = self._by_robots.get(chosen)
+        scope = self._scope(state, chosen, tuple(goal), deadline)
+        if scope is not None:
+            found = scope.search(engine, state, chosen, goal, deadline)
+            if found[0] is not None:
+                return found
+        if self._full is None:
+            self._full = _Grounding(self.domain, self.problem, self.all_robots, self._static, deadline)
+        return self._full.search(engine, state, chosen, goal, deadline)
+
+    def _scope(self, state: State, chosen: frozenset[str], goal: tuple[Literal, ...],
+               deadline: float) -> _Grounding | None:
+        if goal not in self._needed:
+            try:
+                needed = filter_problem(self.domain, replace(self.problem, goal=goal), (), goal,
+                                        mode="relevance").relevant_objects
+            except InputError:  # a goal over objects the filtered problem does not have: the full search says so
+                self._needed[goal] = None
+            else:
+                self._needed[goal] = frozenset(needed) | self.all_robots | {c.name for c in self.domain.constants}
+        needed_objects = self._needed[goal]
+        if needed_objects is None:
+            return None
+        keep = needed_objects | {x for a in state if a.args and a.args[0] in chosen for x in a.args}
+        init = frozenset(a for a in state if all(x in keep for x in a.args))
+        key = (frozenset(keep), init)
+        if key not in self._scopes:
+            objects = tuple(o for o in self.problem.objects if o.name in keep)
+            scoped = Problem(self.problem.name, self.problem.domain_name, objects, init, goal)
+            self._scopes[key] = _Grounding(self.domain, scoped, self.all_robots, self._static, deadline)
+        return self._scopes[key]
+
+
+class _Grounding:
+    """One grounding of a problem, searched for many states, goals and robot sets (robots masked)."""
+
+    def __init__(self, domain: Domain, problem: Problem, all_robots: frozenset[str], static: frozenset[str],
+                 deadline: float) -> None:
+        self.task = ground(domain, problem, deadline=deadline)
+        reached = set(self.task.init)
+        for op in self.task.operators:
+            reached |= op.add
+        self.reached = frozenset(reached)
+        self.static = static
+        self.robots_of = tuple(frozenset(a for a in op.action.args if a in all_robots) for op in self.task.operators)
+        self.by_robots: dict[frozenset[str], _Encoded] = {}
+
+    def search(self, engine: BuiltinPlanner, state: State, chosen: frozenset[str], goal: Sequence[Literal],
+               deadline: float) -> Searched:
+        full = self.task
+        encoded = self.by_robots.get(chosen)
         if encoded is None:  # one encoding per set of robots; each call brings its own state and goal
-            ops = tuple(op for op, used in zip(full.operators, self._robots_of, strict=True) if used <= chosen)
+            ops = tuple(op for op, used in zip(full.operators, self.robots_of, strict=True) if used <= chosen)
             bits = BitTask.encode(GroundTask(full.init, frozenset(), frozenset(), ops))
-            encoded = self._by_robots[chosen] = _Encoded(bits, SuccessorGenerator(bits), RelaxedExploration(bits),
-                                                         {atom: i for i, atom in enumerate(bits.fluents)})
+            encoded = self.by_robots[chosen] = _Encoded(bits, SuccessorGenerator(bits), RelaxedExploration(bits),
+                                                        {atom: i for i, atom in enumerate(bits.fluents)})
         bits, successors, index = encoded.bits, encoded.successors, encoded.index
-        pos, neg, impossible = split_goal(tuple(goal), full.init, self._reached, self._static)
+        pos, neg, impossible = split_goal(tuple(goal), full.init, self.reached, self.static)
         # A goal atom no operator touches keeps its value from the state: met, or never met.
         unmet = tuple(Literal(a) for a in sorted(pos) if a not in index and a not in state)
         unmet += tuple(Literal(a, positive=False) for a in sorted(neg) if a not in index and a in state)
