@@ -3,6 +3,9 @@ one grounding per job with robots masked, one plan per class of interchangeable 
 
 from __future__ import annotations
 
+import re
+from dataclasses import replace
+
 import pytest
 
 from domain_scenes import WEAK_PAIR, kitchen
@@ -79,6 +82,19 @@ def test_masked_solver_gives_the_plans_of_the_regrounded_problem() -> None:
         best = solver.solve(state, robots, (lit,))
         state = apply_all(filtered.domain, state, best.plan)  # later calls start from a later state
     assert not solver.solve(filtered.problem.init, ["robot1"], (Literal(Atom("sliced", ("apple_1",))),)).solved
+
+
+def test_each_call_is_searched_on_what_its_goal_needs() -> None:
+    hp, terminal = _task(DEFAULT_TEAM, "PutObject(Apple, Fridge); SliceObject(Tomato); SwitchOn(LightSwitch)")
+    filtered = filter_problem(DOMAIN, hp.problem, terminal, hp.problem.goal)
+    whole = len(ground(filtered.domain, filtered.problem).operators)
+    solver = SubtaskSolver(filtered.domain, filtered.problem, ["robot1", "robot2", "robot3"])
+    for lit in hp.problem.goal:
+        found = solver.solve(filtered.problem.init, ["robot1", "robot2", "robot3"], (lit,))
+        searched = int(re.search(r"(\d+) ground actions", found.message).group(1))  # type: ignore[union-attr]
+        assert found.solved and searched < whole  # one goal's objects, not the three goals'
+        sub = replace(hp.problem, goal=(lit,))
+        assert validate_plan(DOMAIN, sub, found.plan).valid  # and a plan of the whole problem
 
 
 def test_interchangeable_robots_are_planned_once_and_every_member_gets_a_valid_plan() -> None:
