@@ -114,6 +114,9 @@ class Relevance:
         self._static_ok: dict[tuple[object, ...], dict[str, bool]] = {}
         self._statics: dict[str, tuple[tuple[Literal, tuple[str, ...]], ...]] = {}
         self._rejected: set[tuple[str, tuple[str, ...]]] = set()
+        self._bound: dict[tuple[str, tuple[str, ...]], tuple[list[Atom], list[Atom]]] = {}
+        self._init_keys: set[tuple[str, tuple[str, ...]]] | None = None
+        self._achievers: dict[tuple[str, Atom, Atom, bool], dict[str, str] | None] = {}
         self.actions: dict[tuple[str, tuple[str, ...]], ActionSchema] = {}
         self.objects: set[str] = set()
         self.needed_pos: set[Atom] = set()
@@ -163,15 +166,20 @@ class Relevance:
             return
         self.actions[key] = schema
         self.objects.update(a for a in args if a not in self.constants)
-        for atom in schema.add_effects:
-            bound = bind(atom, binding)
+        adds = [bind(atom, binding) for atom in schema.add_effects]
+        for bound in adds:
             if bound not in self.added[bound.predicate]:
                 self.added[bound.predicate].add(bound)
                 for a in set(bound.args):
                     self.added_by[(bound.predicate, a)].append(bound)
+        positives = []
         for lit in schema.preconditions:
             if lit.atom.predicate in self.fluents:
-                self.need(Literal(bind(lit.atom, binding), lit.positive))
+                atom = bind(lit.atom, binding)
+                self.need(Literal(atom, lit.positive))
+                if lit.positive:
+                    positives.append(atom)
+        self._bound[key] = (positives, adds)  # for :meth:`reachable` (positive statics hold initially)
 
     def need(self, lit: Literal) -> None:
         needed = self.needed_pos if lit.positive else self.needed_neg
@@ -361,16 +369,27 @@ class Relevance:
         self.reads = outer
 
     def _expand_achiever(self, schema: ActionSchema, effect: Atom, atom: Atom, *, restricted: bool) -> None:
+        key = (schema.name, effect, atom, restricted)
+        if key in self._achievers:  # every round visits every needed atom's achievers again
+            binding = self._achievers[key]
+        else:
+            binding = self._achievers[key] = self._achiever_binding(schema, effect, atom)
+        if binding is not None:
+            self._expand_once(key, schema, binding, restricted=restricted)
+
+    def _achiever_binding(self, schema: ActionSchema, effect: Atom, atom: Atom) -> dict[str, str] | None:
+        """The binding under which ``effect`` of ``schema`` is ``atom``, if types and bound statics allow it."""
         binding: dict[str, str] = {}
         for pattern, value in zip(effect.args, atom.args, strict=True):
             if pattern.startswith("?"):
                 if binding.setdefault(pattern, value) != value:
-                    return
+                    return None
             elif pattern != value:
-                return
+                return None
         param_types = {p.name: p.type for p in schema.parameters}
         if all(self.is_subtype(v, param_types[k]) for k, v in binding.items()) and self._statics_hold(schema, binding):
-            self._expand_once((schema.name, effect, atom, restricted), schema, binding, restricted=restricted)
+            return binding
+        return None
 
     def _statics_hold(self, schema: ActionSchema, binding: dict[str, str]) -> bool:
         """Do the static and equality preconditions that ``binding`` grounds hold? (A putobject-slot into a
@@ -380,16 +399,18 @@ class Relevance:
             statics = self._statics[schema.name] = tuple(
                 (lit, tuple(a for a in lit.atom.args if a.startswith("?")))
                 for lit in schema.preconditions if lit.atom.predicate not in self.fluents)
-        init = self.init
+        if self._init_keys is None:
+            self._init_keys = {(a.predicate, a.args) for a in self.init}  # tuples hash faster than atoms
+        init, get = self._init_keys, binding.get
         for lit, variables in statics:
             if not all(v in binding for v in variables):
                 continue
             atom = lit.atom
+            values = tuple([get(a, a) for a in atom.args])
             if atom.predicate == EQUALITY:
-                left, right = (binding.get(a, a) for a in atom.args)
-                if (left == right) != lit.positive:
+                if (values[0] == values[1]) != lit.positive:
                     return False
-            elif (bind(atom, binding) in init) != lit.positive:
+            elif ((atom.predicate, values) in init) != lit.positive:
                 return False
         return True
 
@@ -402,11 +423,9 @@ class Relevance:
         waiting: dict[Atom, list[int]] = defaultdict(list)
         ready: list[int] = []
         for i, key in enumerate(keys):  # each action waits for its positive preconditions not reached yet
-            schema = self.actions[key]
-            binding = dict(zip((p.name for p in schema.parameters), key[1], strict=True))
-            effects.append([bind(a, binding) for a in schema.add_effects])
-            unmet = {bind(lit.atom, binding) for lit in schema.preconditions
-                     if lit.positive and lit.atom.predicate != EQUALITY} - reached
+            positives, adds = self._bound[key]
+            effects.append(adds)
+            unmet = set(positives) - reached
             missing.append(len(unmet))
             for atom in unmet:
                 waiting[atom].append(i)
