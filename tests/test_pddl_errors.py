@@ -204,3 +204,13 @@ def test_deep_nesting_is_an_error_not_a_crash() -> None:
         parse_problem(f"(define (problem p) (:domain blocks) (:init) (:goal {deep}))", DOMAIN, "deep")
     with pytest.raises(PDDLError):
         parse_domain(f"(define (domain x) (:predicates {deep}))", "deep")
+
+
+def test_a_problem_with_a_variable_in_its_init_is_refused_naming_the_atom() -> None:
+    from scaleplan.pddl.model import Atom, TypedName
+
+    ground = frozenset({Atom("on", ("a", "b")), Atom("clear", ("a",))})
+    first = Problem("p", "d", (TypedName("a"), TypedName("b")), ground)
+    assert Problem("p2", "d", first.objects, first.init).init is ground  # the same init, checked once
+    with pytest.raises(ValueError, match=r"initial atom \(on \?x b\) is not ground"):
+        Problem("p", "d", first.objects, ground | {Atom("on", ("?x", "b"))})

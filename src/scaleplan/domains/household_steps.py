@@ -154,7 +154,23 @@ def _free_first(hp: HouseholdProblem, item: str) -> tuple[bool, str]:
 
 
 def _facts(state: State, predicate: str, first: str | None = None) -> list[Atom]:
-    return sorted(a for a in state if a.predicate == predicate and (first is None or a.args[0] == first))
+    """The atoms of ``predicate`` in ``state`` (whose first argument is ``first``, if given), sorted."""
+    index = next((index for seen, index in _INDEXED if seen is state), None)
+    if index is None:  # grounding many terminal actions reads one state many times: index it once
+        index = {}
+        for a in state:
+            index.setdefault((a.predicate, None), []).append(a)
+            if a.args:
+                index.setdefault((a.predicate, a.args[0]), []).append(a)
+        for atoms in index.values():
+            atoms.sort()
+        _INDEXED.insert(0, (state, index))
+        del _INDEXED[4:]
+    return list(index.get((predicate, first), ()))
+
+
+_INDEXED: list[tuple[State, dict[tuple[str, str | None], list[Atom]]]] = []
+"""The last few states :func:`_facts` indexed, by identity (states are frozen)."""
 
 
 def _value(state: State, predicate: str, first: str, default: str) -> str:

@@ -16,6 +16,8 @@ start with ``?``. Equality is the atom with predicate ``"="``.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from itertools import chain
+from operator import attrgetter
 
 EQUALITY = "="
 ROOT_TYPE = "object"
@@ -183,12 +185,21 @@ class Problem:
         if len(set(names)) != len(names):
             dupes = sorted({n for n in names if names.count(n) > 1})
             raise ValueError(f"problem {self.name}: objects declared twice: {', '.join(dupes)}")
-        for atom in self.init:
-            if not atom.is_ground:
-                raise ValueError(f"problem {self.name}: initial atom {atom} is not ground")
+        if any(self.init is seen for seen in _GROUND_INITS):
+            return  # a problem rebuilt with another goal or name shares its checked init
+        names_used = set(chain.from_iterable(map(attrgetter("args"), self.init)))
+        if any(n.startswith("?") for n in names_used):
+            atom = min(a for a in self.init if not a.is_ground)
+            raise ValueError(f"problem {self.name}: initial atom {atom} is not ground")
+        _GROUND_INITS.insert(0, self.init)
+        del _GROUND_INITS[8:]
 
     def object_type(self, name: str) -> str:
         for o in self.objects:
             if o.name == name:
                 return o.type
         raise KeyError(name)
+
+
+_GROUND_INITS: list[frozenset[Atom]] = []
+"""The last few initial states found ground, by identity: a job builds many problems over one init."""
