@@ -20,6 +20,7 @@ from scaleplan.pddl.model import EQUALITY, ROOT_TYPE, ActionSchema, Atom, Domain
 from scaleplan.planners.reachability import supported_actions
 
 _OBJECTS = "?objects"  # a read of the relevant-object set (no predicate is called that)
+_Read = tuple[str, ...]  # what an expansion read: (_OBJECTS,), (predicate,) or (predicate, object)
 
 
 def bind(atom: Atom, binding: dict[str, str]) -> Atom:
@@ -117,6 +118,7 @@ class Relevance:
         self._bound: dict[tuple[str, tuple[str, ...]], tuple[list[Atom], list[Atom]]] = {}
         self._init_keys: set[tuple[str, tuple[str, ...]]] | None = None
         self._achievers: dict[tuple[str, Atom, Atom, bool], dict[str, str] | None] = {}
+        self._candidate_memo: dict[tuple[object, ...], tuple[tuple[str, ...], tuple[tuple[_Read, int], ...]]] = {}
         self.actions: dict[tuple[str, tuple[str, ...]], ActionSchema] = {}
         self.objects: set[str] = set()
         self.needed_pos: set[Atom] = set()
@@ -249,7 +251,26 @@ class Relevance:
                 fluents.append(atom)
             else:
                 waiting = True  # used once its other parameters are bound
+        # The same free parameter under the same bound atoms comes up in every expansion that branches over
+        # another parameter first; its candidates are reused while what they read has not grown.
+        key = (schema.name, var, tuple(statics), tuple(fluents), waiting, restricted, var in self.actors)
+        hit = self._candidate_memo.get(key)
+        if hit is not None and all(self._size(k) == size for k, size in hit[1]):
+            for k, size in hit[1]:
+                self.reads.setdefault(k, size)
+            return list(hit[0])
+        outer = self.reads
+        self.reads = {}
+        values = self._candidates_now(schema, param, statics, fluents, waiting, restricted=restricted)
+        self._candidate_memo[key] = (tuple(values), tuple(self.reads.items()))
+        for k, size in self.reads.items():
+            outer.setdefault(k, size)
+        self.reads = outer
+        return values
 
+    def _candidates_now(self, schema: ActionSchema, param: TypedName, statics: list[Atom], fluents: list[Atom],
+                    waiting: bool, *, restricted: bool) -> list[str]:
+        var = param.name
         memo = self._static_ok.setdefault((param.type, var, tuple(statics)), {})
 
         def static_ok(obj: str) -> bool:  # memoised: the same statics are checked for the same objects often
