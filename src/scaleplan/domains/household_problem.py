@@ -396,11 +396,31 @@ def _water_facts(scene: Scene, pddl_of: Mapping[str, str]) -> Iterable[Atom]:
                 yield Atom("faucet-serves", (pddl_of[source.object_id], pddl_of[basin.object_id]))
 
 
+def facts(state: frozenset[Atom], predicate: str, first: str | None = None) -> list[Atom]:
+    """The atoms of ``predicate`` in ``state`` (whose first argument is ``first``, if given), sorted."""
+    index = next((index for seen, index in _INDEXED if seen is state), None)
+    if index is None:  # grounding many terminal actions reads one state many times: index it once
+        index = {}
+        for a in state:
+            index.setdefault((a.predicate, None), []).append(a)
+            if a.args:
+                index.setdefault((a.predicate, a.args[0]), []).append(a)
+        for atoms in index.values():
+            atoms.sort()
+        _INDEXED.insert(0, (state, index))
+        del _INDEXED[4:]
+    return list(index.get((predicate, first), ()))
+
+
+_INDEXED: list[tuple[frozenset[Atom], dict[tuple[str, str | None], list[Atom]]]] = []
+"""The last few states :func:`facts` indexed, by identity (states are frozen)."""
+
+
 def shared_objects(hp: HouseholdProblem) -> frozenset[str]:
     """PDDL objects that parallel actions may share (kinds, mass classes, floors): the validator's
     ``share_objects`` for household schedules (two robots picking up two apples at once both name
     ``kind-apple`` and a mass class, which is no conflict)."""
-    floors = {a.args[0] for a in hp.problem.init if a.predicate == "floor"}
+    floors = {a.args[0] for a in facts(hp.problem.init, "floor")}
     return frozenset(hp.kinds) | frozenset(hp.mass_limits) | {HEAVIEST_CLASS} | floors
 
 

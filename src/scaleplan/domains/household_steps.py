@@ -21,6 +21,7 @@ from scaleplan.domains.household_problem import (
     HouseholdProblem,
     kind_name,
 )
+from scaleplan.domains.household_problem import facts as _facts
 from scaleplan.errors import InputError, UnknownObjectError
 from scaleplan.pddl.model import Atom, Literal
 from scaleplan.planners.grounding import GroundAction
@@ -151,26 +152,6 @@ def _free_first(hp: HouseholdProblem, item: str) -> tuple[bool, str]:
     burners = sorted(a.args[1] for a in init if a.predicate == "knob-for" and a.args[0] == item)
     slot = burners[0] if burners else item
     return Atom("occupied", (slot,)) in init, slot
-
-
-def _facts(state: State, predicate: str, first: str | None = None) -> list[Atom]:
-    """The atoms of ``predicate`` in ``state`` (whose first argument is ``first``, if given), sorted."""
-    index = next((index for seen, index in _INDEXED if seen is state), None)
-    if index is None:  # grounding many terminal actions reads one state many times: index it once
-        index = {}
-        for a in state:
-            index.setdefault((a.predicate, None), []).append(a)
-            if a.args:
-                index.setdefault((a.predicate, a.args[0]), []).append(a)
-        for atoms in index.values():
-            atoms.sort()
-        _INDEXED.insert(0, (state, index))
-        del _INDEXED[4:]
-    return list(index.get((predicate, first), ()))
-
-
-_INDEXED: list[tuple[State, dict[tuple[str, str | None], list[Atom]]]] = []
-"""The last few states :func:`_facts` indexed, by identity (states are frozen)."""
 
 
 def _value(state: State, predicate: str, first: str, default: str) -> str:
