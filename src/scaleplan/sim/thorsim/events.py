@@ -95,23 +95,21 @@ class ViewCache:
         if last is not None and last[0] is entries and last[1] == here:
             return list(last[2])
         built = self._built
-        objects = []
-        for entry in entries:
+        objects: list[dict[str, Any]] = []
+        append = objects.append
+        for entry in entries:  # the hot loop of a cluttered scene: one pass per agent move, kept lean
             record, hidden, is_enclosed, holder, pos = entry
             oid = record["objectId"]
             hit = built.get(oid)
             if hit is not None and hit[0] is entry and hit[1] == here:
-                objects.append(hit[2])
+                append(hit[2])
                 continue
-            pos = here if holder == agent_id else pos
-            dist = round(distance_xz(here, pos), 4)
-            visible = not hidden and (holder == agent_id or (not is_enclosed and dist <= REACH))
-            o = dict(record)
-            o["distance"] = dist
-            o["visible"] = visible
-            o["isInteractable"] = visible
+            held_here = holder == agent_id
+            dist = 0.0 if held_here else round(distance_xz(here, pos), 4)
+            visible = not hidden and (held_here or (not is_enclosed and dist <= REACH))
+            o = {**record, "distance": dist, "visible": visible, "isInteractable": visible}
             built[oid] = (entry, here, o)
-            objects.append(o)
+            append(o)
         self._last = (entries, here, objects)
         return list(objects)
 
