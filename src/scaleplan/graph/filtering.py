@@ -231,9 +231,16 @@ def _interchangeable_actors(relevance: Relevance, seeds: Sequence[tuple[ActionSc
     Robots whose initial atoms are the same up to their name (and that no atom, goal or terminal action
     singles out) are swapped by a symmetry of the problem, so they need the same objects and actions: the
     closure runs with one of each group and the others are added to the result. A team of a hundred robots of
-    three kinds costs three robots' closure.
+    three kinds costs three robots' closure. Without terminal actions, the actors are the open first
+    arguments of the goal's achievers (the robot that puts an object somewhere), so a goal alone keeps every
+    robot too.
     """
     actor_types = {s.parameters[0].type for s, binding in seeds if s.parameters and s.parameters[0].name not in binding}
+    if not seeds:  # a goal alone: each of its achievers stands for a terminal action, open where the goal is not
+        for lit in goal:
+            achievers = (relevance.adders if lit.positive else relevance.deleters).get(lit.atom.predicate, ())
+            actor_types.update(schema.parameters[0].type for schema, effect in achievers
+                               if schema.parameters and schema.parameters[0].name not in effect.args)
     named = {v for _, binding in seeds for v in binding.values()} | {a for lit in goal for a in lit.atom.args}
     actors = [o for t in sorted(actor_types) for o in relevance.of_type(t) if o not in named]
     hidden = set(actors) - set(relevance.representatives(actors))
