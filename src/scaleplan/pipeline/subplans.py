@@ -9,12 +9,13 @@ States are frozensets of ground atoms over the full problem; an action's effects
 from instantiating its schema (no grounding of the whole problem is needed).
 
 A job solves many subtasks on one filtered problem (every robot, every pair, every
-subtask). :class:`SubtaskSolver` grounds that problem once and, for the built-in
-planners, answers each call by *masking*: the operators of robots not chosen are
-left out (the operators of a set of robots are encoded once), the initial state and
-goal are the call's. That is the task the regrounded restricted problem gives (its
-operators are a subset reachable from the same state, and every masked-in extra is
-unreachable from it), without the grounding.
+subtask). :class:`SubtaskSolver` answers each call, for the built-in planners, on a
+grounding it keeps: first the call's *scope* (the objects its goal needs), else the
+whole filtered problem, grounded once. Robots are *masked*: the operators of robots
+not chosen are left out (the operators of a set of robots are encoded once), the
+initial state and goal are the call's. That is the task the regrounded restricted
+problem gives (its operators are a subset reachable from the same state, and every
+masked-in extra is unreachable from it), without the grounding.
 """
 
 from __future__ import annotations
