@@ -13,7 +13,8 @@
 2. Goals (the kitchen with 24 extra counters, an object on each of them and N = 1000 clutter objects; g
    independent "put object k on empty counter k" goals): the pipeline's compute time per stage (the
    propose stage is given, not read from text) and the allocation's gap to its lower bound.
-3. Team size (the same scene, 4 goals; teams of the default team's three robot kinds, repeated).
+3. Team size (the same scene, 4 goals; teams of the default team's three robot kinds, repeated). Teams larger
+   than AI2-THOR's agent limit get no plan.json (the translate stage refuses them), so their totals stop there.
 
 Beside each table: the growth exponent k of a least-squares fit time ~ x^k over its rows.
 Times are CPU seconds (the clutter table; Fast Downward's are its translator's and search's), which a
@@ -44,7 +45,7 @@ from scaleplan.graph.action_graph import action_graph
 from scaleplan.graph.filtering import filter_problem
 from scaleplan.pddl.model import Domain, Problem
 from scaleplan.pddl.write import domain_to_pddl, problem_to_pddl
-from scaleplan.pipeline.outcome import Proposal
+from scaleplan.pipeline.outcome import Proposal, Stage
 from scaleplan.pipeline.request import PlanRequest
 from scaleplan.pipeline.run import plan_instruction
 from scaleplan.planners.fast_downward import driver_path
@@ -52,6 +53,7 @@ from scaleplan.planners.grounding import ground
 from scaleplan.planners.reachability import supported_schemas
 from scaleplan.planners.registry import PLANNERS, PlanStatus
 from scaleplan.robots import DEFAULT_TEAM, Robot, Team
+from scaleplan.sim.thorsim.simulator import MAX_AGENTS
 from scaleplan.task import TerminalAction
 from scaleplan.validator import validate_plan
 from scaleplan.world.clutter import add_clutter
@@ -280,7 +282,9 @@ def _pipeline(g: int, team_size: int, repeats: int, clutter: int) -> dict[str, o
         runs.append((time.perf_counter() - start, outcome))
         cpu.append(time.process_time() - start_cpu)
     outcome = runs[-1][1]
-    if outcome.failure is not None or outcome.allocation is None:
+    # A team of more than AI2-THOR's agents gets no plan.json (translate refuses it): the stages before it count.
+    too_many = outcome.failure is not None and outcome.failure.stage is Stage.TRANSLATE and team_size > MAX_AGENTS
+    if (outcome.failure is not None and not too_many) or outcome.allocation is None:
         raise SystemExit(f"g={g}, team {team_size}: {outcome.failure}")
     stage = {s: _median([o.seconds.get(s, 0.0) for _, o in runs]) for s in STAGES}
     a = outcome.allocation

@@ -90,7 +90,8 @@ class SkillRunner:
     # -- state reads -------------------------------------------------------------------
     def objects(self) -> list[ObjectMeta]:
         objects = self.sim.last_event.metadata.get("objects", [])
-        return [o for o in objects if isinstance(o, Mapping) and "objectId" in o]
+        # dict first: the ABC check is slow, and this runs over every object of the scene at each read
+        return [o for o in objects if (type(o) is dict or isinstance(o, Mapping)) and "objectId" in o]
 
     def object_ids(self) -> frozenset[str]:
         return frozenset(str(o["objectId"]) for o in self.objects())
