@@ -397,22 +397,30 @@ def _water_facts(scene: Scene, pddl_of: Mapping[str, str]) -> Iterable[Atom]:
 
 
 def facts(state: frozenset[Atom], predicate: str, first: str | None = None) -> list[Atom]:
-    """The atoms of ``predicate`` in ``state`` (whose first argument is ``first``, if given), sorted."""
+    """The atoms of ``predicate`` in ``state`` (whose first argument is ``first``, if given), sorted.
+
+    Grounding many terminal actions reads one state many times: the first read of a predicate scans the state
+    once and indexes that predicate's atoms by their first argument; later reads of it are lookups.
+    """
     index = next((index for seen, index in _INDEXED if seen is state), None)
-    if index is None:  # grounding many terminal actions reads one state many times: index it once
+    if index is None:
         index = {}
-        for a in state:
-            index.setdefault((a.predicate, None), []).append(a)
-            if a.args:
-                index.setdefault((a.predicate, a.args[0]), []).append(a)
-        for atoms in index.values():
-            atoms.sort()
         _INDEXED.insert(0, (state, index))
         del _INDEXED[4:]
-    return list(index.get((predicate, first), ()))
+    by_first = index.get(predicate)
+    if by_first is None:
+        by_first = index[predicate] = {}
+        for a in state:
+            if a.predicate == predicate:
+                by_first.setdefault(None, []).append(a)
+                if a.args:
+                    by_first.setdefault(a.args[0], []).append(a)
+        for atoms in by_first.values():
+            atoms.sort()
+    return list(by_first.get(first, ()))
 
 
-_INDEXED: list[tuple[frozenset[Atom], dict[tuple[str, str | None], list[Atom]]]] = []
+_INDEXED: list[tuple[frozenset[Atom], dict[str, dict[str | None, list[Atom]]]]] = []
 """The last few states :func:`facts` indexed, by identity (states are frozen)."""
 
 

@@ -116,7 +116,6 @@ class Relevance:
         self._statics: dict[str, tuple[tuple[Literal, tuple[str, ...]], ...]] = {}
         self._rejected: set[tuple[str, tuple[str, ...]]] = set()
         self._bound: dict[tuple[str, tuple[str, ...]], tuple[list[Atom], list[Atom]]] = {}
-        self._init_keys: set[tuple[str, tuple[str, ...]]] | None = None
         self._achievers: dict[tuple[str, Atom, Atom, bool], dict[str, str] | None] = {}
         self._candidate_memo: dict[tuple[object, ...], tuple[tuple[str, ...], tuple[tuple[_Read, int], ...]]] = {}
         self.actions: dict[tuple[str, tuple[str, ...]], ActionSchema] = {}
@@ -420,9 +419,7 @@ class Relevance:
             statics = self._statics[schema.name] = tuple(
                 (lit, tuple(a for a in lit.atom.args if a.startswith("?")))
                 for lit in schema.preconditions if lit.atom.predicate not in self.fluents)
-        if self._init_keys is None:
-            self._init_keys = {(a.predicate, a.args) for a in self.init}  # tuples hash faster than atoms
-        init, get = self._init_keys, binding.get
+        init, get = self.init, binding.get
         for lit, variables in statics:
             if not all(v in binding for v in variables):
                 continue
@@ -431,7 +428,7 @@ class Relevance:
             if atom.predicate == EQUALITY:
                 if (values[0] == values[1]) != lit.positive:
                     return False
-            elif ((atom.predicate, values) in init) != lit.positive:
+            elif (Atom(atom.predicate, values) in init) != lit.positive:
                 return False
         return True
 
