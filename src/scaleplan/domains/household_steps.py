@@ -21,6 +21,7 @@ from scaleplan.domains.household_problem import (
     HouseholdProblem,
     kind_name,
 )
+from scaleplan.domains.household_problem import facts as _facts
 from scaleplan.errors import InputError, UnknownObjectError
 from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.model import Atom, Literal
@@ -151,10 +152,6 @@ def _free_first(hp: HouseholdProblem, item: str) -> tuple[bool, str]:
     burners = sorted(a.args[1] for a in init if a.predicate == "knob-for" and a.args[0] == item)
     slot = burners[0] if burners else item
     return Atom("occupied", (slot,)) in init, slot
-
-
-def _facts(state: State, predicate: str, first: str | None = None) -> list[Atom]:
-    return sorted(a for a in state if a.predicate == predicate and (first is None or a.args[0] == first))
 
 
 def _value(state: State, predicate: str, first: str, default: str) -> str:
