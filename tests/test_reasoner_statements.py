@@ -48,6 +48,11 @@ def kitchen() -> Scene:
         SceneObject("Bottle|1", "Bottle", flags=P, parent="CounterTop|1"),
         SceneObject("GarbageCan|1", "GarbageCan", flags=R),
         SceneObject("LightSwitch|1", "LightSwitch", is_toggled=True),
+        SceneObject("Egg|1", "Egg", flags=P, parent="CounterTop|1"),
+        SceneObject("Pan|1", "Pan", flags=P | R, parent="CounterTop|1"),
+        SceneObject("Bread|1", "Bread", flags=P, parent="CounterTop|1"),
+        SceneObject("Knife|1", "Knife", flags=P, parent="CounterTop|1"),
+        SceneObject("SoapBar|1", "SoapBar", flags=P, parent="CounterTop|1"),
     ))
 
 
@@ -126,3 +131,26 @@ def test_kill_the_lights_switches_them_off() -> None:
 def test_the_speakers_own_state_is_no_request() -> None:
     reading = interpret("I'm chilled to the bone.", kitchen(), similarity=StringSimilarity())
     assert not any(g.state == GoalState.COLD for g in reading.goals)
+
+
+def test_crack_into_puts_the_cracked_egg_there() -> None:
+    assert goals("Crack the egg into the pan.", kitchen()) == ["Pan contains EggCracked"]
+
+
+def test_when_it_is_done_is_the_end_of_the_step_before_not_objects() -> None:
+    reading = interpret("Wash the mug. When it's done, put it in the cabinet.", kitchen(),
+                        similarity=StringSimilarity())
+    assert [str(g) for g in reading.goals] == ["Mug is CLEANED", "Cabinet contains Mug"]
+    assert reading.clauses[1].after == (0,)
+
+
+def test_a_list_before_but_belongs_to_the_request_before_it() -> None:
+    text = "Put the mug, the cup and the bottle in the cabinet, but leave the soap on the counter."
+    assert goals(text, kitchen())[0] == "Cabinet contains Mug, Cup, Bottle"
+
+
+def test_an_unknown_verb_is_no_object() -> None:
+    # "read" is one letter from "bread": as a verb it must not become the bread
+    reading = interpret("I'll sit and read at the counter for a bit.", kitchen(), similarity=StringSimilarity())
+    assert not any("Bread" in (g.name, *g.contains) for g in reading.goals)
+

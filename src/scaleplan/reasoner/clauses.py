@@ -79,6 +79,7 @@ class RawClause:
     source: str = ""  # the words as written (for matching household knowledge)
     described: bool = False  # a statement of how things are ("my phone's switched off"), not a request
     aside: bool = False  # the speaker talking about themselves ("I've hated them for years")
+    unknown_verb: str = ""  # a verb the vocabulary does not know, left out of the words
 
 
 def tokenize(text: str) -> tuple[str, ...]:

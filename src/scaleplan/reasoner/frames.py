@@ -114,6 +114,7 @@ class Frame:
     described: bool = False  # says how things are ("the mug's been sat in the sink all day"), asks nothing
     then: tuple[str, ...] = ()  # a request the verb brings with it ("lock it away in the safe": close the safe)
     aside: bool = False  # the speaker talking about themselves ("I've hated them for years"), no request
+    unknown_verb: str = ""  # the request's verb when the vocabulary does not know it (left out of ``tokens``)
 
 
 def known_verb(word: str) -> bool:
@@ -221,6 +222,8 @@ def _owner(token: Any, predicates: Sequence[Any], sentence: Sequence[Any]) -> An
     for _ in range(64):
         if node in predicates:
             low, high = sorted((node.i, token.i))
+            if node.i > token.i and any(t.lower_ in ("but", "and", ",", ";") for t in token.doc[token.i + 1 : node.i]):
+                return linear  # "put A, B and C in a cabinet, but leave D": the list belongs to "put"
             return node if not any(low < p.i < high for p in predicates) else linear
         if node.head.i == node.i:
             break
@@ -385,6 +388,11 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
             said = [t for t in child.subtree if t.dep_ not in ("mark", "aux", "punct") and t.i != child.i]
             if any(t.lower_ in STATE_WORDS for t in said) and any(t.pos_ in ("NOUN", "PROPN") for t in said):
                 condition = ("make", *(w for t in said for w in tokenize(t.text)))  # "once the TV is on"
+    for child in predicate.children:  # "when it's done, switch the burner off": after the step before
+        if child.dep_ == "advcl" and _lemma(child) in ("do", "finish") and child not in predicates and \
+                any(c.lower_ in vocab.marks_first for c in child.children):
+            drop.update(t.i for t in child.subtree)
+            waits = True
     if waits:
         notes.append("a condition on an earlier step ('once ... is ...') read as 'after it'")
     # light verbs: "give the mug a scrub" -> "scrub the mug"
@@ -491,9 +499,12 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
         if theme is not None and first.i < goal_pps[-1].i:
             alternative = {t.i for t in first.subtree}
             ambiguous = _locative(theme, first)
+    # "crack the egg into the pan": the cracked egg goes into the pan
+    cracked_into = lemma == "crack" and any(g.lower_ in ("into", "in") and g.head.i == predicate.i for g in goal_pps)
     # "smash the vase on the shelf", "slice the bread on the board": a verb that puts nothing anywhere; its place
     # is where the thing is
-    if VERBS.get(lemma) in _NO_PLACE and not _phrasal(predicate, lemma) and lemma not in vocab.placing_and_closing:
+    if VERBS.get(lemma) in _NO_PLACE and not _phrasal(predicate, lemma) and lemma not in vocab.placing_and_closing \
+            and not cracked_into:
         theme = next((c for c in predicate.children if c.dep_ in ("dobj", "nsubjpass")), None)
         for place in [g for g in goal_pps if g.head.i == predicate.i and g.lower_ in ("on", "in", "by", "near",
                                                                                    "beside", "next", "under")]:
@@ -503,6 +514,7 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
             goal_pps = [g for g in goal_pps if g.i != place.i]
     # what the verb means here
     then: tuple[str, ...] = ()
+    unknown = ""
     has_goal_place = bool(goal_pps) and not any(_phrase([c], 0)[0] in vocab.source_prepositions for c in goal_pps
                                                 if c.lower_ in ("out", "off"))
     intent = VERBS.get(lemma)
@@ -523,6 +535,9 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
         if nearest is not None and nearest != lemma:
             notes.append(f"'{predicate.lower_}' read as '{nearest}' by similarity")
             verb = nearest
+        elif lemma not in PHRASAL_ONLY and lemma not in vocab.placing_verbs and predicate.pos_ == "VERB" and \
+                predicate.lower_ not in object_words():
+            unknown = predicate.lower_  # "sit and read at the table": a verb, never an object ("read" is no bread)
     if lemma in ("want", "like", "need", "prefer", "wish") and stated and \
             any(c.dep_ in ("dobj", "ccomp", "xcomp", "oprd") for c in predicate.children):
         verb = "make"  # "I'd like the blinds open", "I want the bowl spotless": the state is the request
@@ -548,6 +563,16 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
     words = _words(tokens, drop, predicate, verb, negated)
     aside = subject is not None and subject.lower_ in ("i", "we") and intent is None and not front and \
         lemma not in vocab.wrappers | vocab.light_verbs and verb == predicate.lower_
+    if unknown and len(words) > 1 and words[0] == unknown:
+        words = words[1:]
+    else:
+        unknown = ""
+    if cracked_into:
+        theme = next((c for c in predicate.children if c.dep_ == "dobj"), None)
+        if theme is not None and theme.lower_ in words:
+            at = words.index(theme.lower_)
+            words = ("put", *(w for w in words[1:at] if w != "crack"), "cracked", *words[at:])
+            notes.append(f"'crack the {theme.lower_} into ...' read as 'put the cracked {theme.lower_} into ...'")
     while len(words) > 1 and words[-1] in ("and", "but", "or", "then", ",", ";"):
         words = words[:-1]  # "switch the TV on and, while ...": the "and" joins the next request
     if alone:
@@ -558,7 +583,7 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
     source = "".join(t.text_with_ws for t in sorted(tokens, key=lambda t: t.i)).strip()
     return Frame(words, Link.SEQUENTIAL if waits else Link.UNORDERED, negated=negated, predicate=verb, source=source,
                  locatives=tuple(locatives), notes=tuple(notes), alternative=other, ambiguous=ambiguous,
-                 condition=condition, described=described, then=then, aside=aside)
+                 condition=condition, described=described, then=then, aside=aside, unknown_verb=unknown)
 
 
 #: Intents whose place belongs to the request as it is ("heat the soup in the pan", "close the lid on ..."): a

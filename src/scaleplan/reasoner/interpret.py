@@ -206,7 +206,7 @@ def _clauses(frames: Sequence[Frame]) -> list[RawClause]:
             out.append(RawClause(piece.tokens, Link.START if not out else
                                  (Link.UNORDERED if link == Link.START else link),
                                  frame.parallel or piece.parallel_marked, frame.source, frame.described,
-                                 frame.aside))
+                                 frame.aside, frame.unknown_verb if k == 0 else ""))
     return out
 
 
@@ -270,6 +270,8 @@ def _as_said(clause: RawClause, reading: ClauseReading, lost: list[str], notes: 
     """A clause that tells how things are (``complaints``) or that is the speaker talking about themselves:
     what it could not read is no part of a request."""
     words = " ".join(clause.tokens)
+    if clause.unknown_verb and not reading.goals and not reading.actions and not clause.aside:
+        lost = [clause.unknown_verb, *lost]  # the verb itself was not understood
     if clause.described and isinstance(scene_types, Scene):
         reading = as_complaint(reading, clause.tokens, scene_types, notes)
         if lost and not reading.goals:
