@@ -45,21 +45,24 @@ def _count(out: Path) -> int:
 
 @pytest.mark.parametrize("workers", [1, 2])
 def test_kill_minus_nine_then_resume(tmp_path: Path, workers: int) -> None:
-    env = {**os.environ, "SCALEPLAN_FAKE_SLEEP": "0.15"}
+    env = {**os.environ, "SCALEPLAN_FAKE_SLEEP": "0.4"}  # slow enough that a loaded machine still kills mid-run
     out = tmp_path / "run"
     total = 4 * 2 * 3  # tasks x methods x clutter levels
     process = subprocess.Popen(_command(out, workers), env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                start_new_session=True)
-    deadline = time.monotonic() + 30
+    deadline = time.monotonic() + 60
     while _count(out) < 14 and time.monotonic() < deadline and process.poll() is None:
         time.sleep(0.05)
+    if process.poll() is not None:
+        _, stderr = process.communicate()
+        pytest.fail(f"the run ended (exit {process.returncode}) before it could be killed: {stderr.decode()[-2000:]}")
     os.killpg(process.pid, signal.SIGKILL)  # the CLI and its worker processes, at once
     process.wait()
     process.communicate()
     partial = _count(out)
     assert 12 <= partial < total, f"the kill should land mid-run, got {partial} of {total} rows"
 
-    rerun = subprocess.run(_command(out, workers), env=env, capture_output=True, text=True, timeout=60)
+    rerun = subprocess.run(_command(out, workers), env=env, capture_output=True, text=True, timeout=120)
     assert rerun.returncode == 0, rerun.stderr
     assert f"{partial} already done" in rerun.stdout
     rows = _rows(out)
