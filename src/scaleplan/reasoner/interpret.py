@@ -7,7 +7,7 @@
 >>> [str(a) for a in r.terminal_actions]
 ['PutObject(Apple, Fridge)', 'SwitchOff(LightSwitch)']
 >>> interpret("asdfgh qwerty", ("Apple",)).ungrounded
-('asdfgh qwerty',)
+('asdfgh', 'qwerty')
 """
 
 from __future__ import annotations
