@@ -154,3 +154,16 @@ def test_an_unknown_verb_is_no_object() -> None:
     reading = interpret("I'll sit and read at the counter for a bit.", kitchen(), similarity=StringSimilarity())
     assert not any("Bread" in (g.name, *g.contains) for g in reading.goals)
 
+
+
+def test_a_category_from_a_place_means_the_ones_there() -> None:
+    scene = Scene("test-sink", "kitchen", (
+        SceneObject("CounterTop|1", "CounterTop", flags=R),
+        SceneObject("Sink|1", "Sink", flags=R),
+        SceneObject("SinkBasin|1", "SinkBasin", flags=R),
+        SceneObject("Fork|1", "Fork", flags=P, parent="SinkBasin|1"),
+        SceneObject("Spoon|1", "Spoon", flags=P, parent="SinkBasin|1"),
+        SceneObject("ButterKnife|1", "ButterKnife", flags=P, parent="CounterTop|1"),
+        SceneObject("Drawer|1", "Drawer", flags=R, openable=True),
+    ))
+    assert goals("Put the cutlery from the sink in the drawer.", scene) == ["Drawer contains Fork, Spoon"]

@@ -80,6 +80,7 @@ class RawClause:
     described: bool = False  # a statement of how things are ("my phone's switched off"), not a request
     aside: bool = False  # the speaker talking about themselves ("I've hated them for years")
     unknown_verb: str = ""  # a verb the vocabulary does not know, left out of the words
+    places: tuple[str, ...] = ()  # where the things it names are ("the cutlery *in the sink*"), as words
 
 
 def tokenize(text: str) -> tuple[str, ...]:

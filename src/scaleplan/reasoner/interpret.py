@@ -22,7 +22,7 @@ from scaleplan.reasoner.areas import objects_on, relocations
 from scaleplan.reasoner.categories import known_type
 from scaleplan.reasoner.clauses import Link, RawClause, split_clauses, tokenize, verb_lemma
 from scaleplan.reasoner.commonsense import read_needs
-from scaleplan.reasoner.complaints import as_complaint
+from scaleplan.reasoner.complaints import as_complaint, holds_at_start
 from scaleplan.reasoner.discourse import (
     Discourse,
     clause_after,
@@ -125,6 +125,8 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
     for raw_clause in raw:
         reading, lost, said = _read_clause(raw_clause, len(readings), reader, present, context)
         reading, lost = _as_said(raw_clause, reading, lost, said, scene_types)
+        if isinstance(scene_types, Scene):
+            reading = _only_from_there(reading, raw_clause, reader, scene_types, present, said)
         notes += said
         readings.append(reading)
         lost_by_clause.append(lost)
@@ -206,7 +208,8 @@ def _clauses(frames: Sequence[Frame]) -> list[RawClause]:
             out.append(RawClause(piece.tokens, Link.START if not out else
                                  (Link.UNORDERED if link == Link.START else link),
                                  frame.parallel or piece.parallel_marked, frame.source, frame.described,
-                                 frame.aside, frame.unknown_verb if k == 0 else ""))
+                                 frame.aside, frame.unknown_verb if k == 0 else "",
+                                 tuple(landmark for _, _, landmark in frame.locatives)))
     return out
 
 
@@ -281,6 +284,42 @@ def _as_said(clause: RawClause, reading: ClauseReading, lost: list[str], notes: 
         notes.append(f"'{words}' read as the speaker talking about themselves")
         return reading, []
     return reading, lost
+
+
+def _only_from_there(reading: ClauseReading, clause: RawClause, reader: ObjectReader, scene: Scene,
+                     present: frozenset[str], notes: list[str]) -> ClauseReading:
+    """"Put the cutlery from the sink on the counter", "slice every vegetable that's on the table": of the
+    kinds a category or plural names, only those with a thing in that place at the start."""
+    tokens = list(clause.tokens)
+    said = list(clause.places)
+    for at, word in enumerate(tokens):
+        if word in ("from", "off") or (word == "out" and tokens[at + 1 : at + 2] == ["of"]):
+            rest = tokens[at + (2 if word == "out" else 1) :]
+            stop = next((k for k, w in enumerate(rest) if w in DESTINATION_WORDS or w in (",", "and")), len(rest))
+            said.append(" ".join(rest[:stop]))
+    places = {t for words in said if words for g in reader.read(words.split()).groups for t in g.items}
+    if not places or not reading.goals:
+        return reading
+    places |= {f"{p}Basin" for p in places if p in ("Sink", "Bathtub")}  # a Sink's things are in its basin
+
+    def there(type_name: str) -> bool:
+        return any(holds_at_start(GoalEntry(p, (type_name,)), scene) for p in places)
+
+    goals: list[GoalEntry] = []
+    for goal in reading.goals:
+        kinds = list(dict.fromkeys(goal.contains))
+        kept = [t for t in kinds if there(t)]
+        if goal.contains and len(kinds) >= 2 and kept and len(kept) < len(kinds):
+            goal = replace(goal, contains=tuple(t for t in goal.contains if t in kept), num_contains=None)
+        goals.append(goal)
+    states = [g for g in goals if g.state is not None and not g.contains]
+    kept_states = [g for g in states if there(g.name)]
+    if len({g.name for g in states}) >= 2 and kept_states and len(kept_states) < len(states):
+        goals = [g for g in goals if g not in states or g in kept_states]
+    if goals == list(reading.goals):
+        return reading
+    notes.append(f"only what is {' / '.join(dict.fromkeys(said))} at the start: {'; '.join(map(str, goals))}")
+    return replace(reading, goals=tuple(goals), actions=actions_for_goals(goals, present))
 
 
 def _set_up(reading: ClauseReading, tokens: Sequence[str], present: frozenset[str],
