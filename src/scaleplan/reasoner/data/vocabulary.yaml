@@ -139,7 +139,7 @@ fillers: [the, a, an, please, kindly, can, could, would, you, robot, robots, i, 
           re, ve, ll, m, d, s, t, today, tonight, soon, already, still, really, right, afterwards,
           day, days, week, weeks, hour, hours, minute, minutes, morning, evening, afternoon, ago, yesterday,
           tomorrow, weekend, ages, rather, instead, was, were, am, year, years, month, months,
-          lol, haha, listen, honestly, basically, literally]
+          lol, haha, listen, honestly, basically, literally, ca, wo, he, she, him, her, his, hers, mate]
 
 # Words that open a request without being part of it ("yo, can you ...", "oh, and put ...").
 interjections: [yo, hey, hi, hello, hiya, oi, um, erm, uh, ah, oh, aw, ok, okay, right, so, well, alright]
