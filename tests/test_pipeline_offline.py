@@ -86,3 +86,9 @@ def test_instruction_on_a_real_ithor_scene(data_dir: object, scene: str, instruc
     outcome, _ = plan_instruction(PlanRequest(instruction, scene=load_scene(scene), execute=True))
     assert outcome.failure is None, outcome.failure
     assert outcome.score is not None and outcome.score.complete, outcome.score
+
+
+def test_a_goal_that_already_holds_says_so() -> None:
+    outcome, _ = plan_instruction(PlanRequest("Close the fridge", scene="kitchen", execute=True))
+    assert outcome.failure is None and not outcome.timed_plan
+    assert "already true: Fridge is CLOSED - nothing to do" in outcome.notes

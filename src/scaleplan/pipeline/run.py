@@ -120,6 +120,8 @@ def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
         if request.tidy_used and checked.validation.valid:
             checked = run.stage(Stage.VALIDATE, _tidy, job, run, checked, grounded, filtered, proposal)
         run.record(timed_plan=checked.timed, validation=checked.validation, repairs=checked.repairs)
+        if checked.validation.valid and not checked.timed:
+            run.note(_already_true(request, proposal))
         schedule = run.stage(Stage.TRANSLATE, to_schedule, grounded.hp, checked.timed)
         steps = step_subtasks(grounded.hp, checked.timed)
         run.record(schedule=schedule, step_subtasks=steps)
@@ -365,6 +367,13 @@ def _repair(job: Job, parts: Decomposition, timed: tuple[TimedAction, ...], grou
 def _validate_as_written(job: Job, parts: Decomposition, timed: tuple[TimedAction, ...], grounded: GroundedTask,
                          filtered: FilteredProblem) -> Checked:
     return Checked(timed, validate(job.domain, grounded.hp, timed))
+
+
+def _already_true(request: PlanRequest, proposal: Proposal) -> str:
+    """What to say when the goal holds before anything is done (issue 11: outcomes in the user's words)."""
+    goals = request.goals or proposal.goals
+    said = "; ".join(str(g) for g in goals) or "; ".join(str(a) for a in proposal.terminal_actions)
+    return f"already true: {said} - nothing to do"
 
 
 def _tidy(job: Job, run: _Run, checked: Checked, grounded: GroundedTask, filtered: FilteredProblem,
