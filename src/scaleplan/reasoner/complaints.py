@@ -21,7 +21,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import replace
 
-from scaleplan.reasoner.goal_actions import actions_for_goals, present_types
+from scaleplan.reasoner.goal_actions import actions_for_goals
 from scaleplan.reasoner.lexicon import DIRT_WORDS, OPPOSITE_STATES
 from scaleplan.reasoner.reading import ClauseReading
 from scaleplan.task import GoalEntry, GoalState
@@ -29,7 +29,8 @@ from scaleplan.world import knowledge
 from scaleplan.world.scene import Scene, SceneObject
 
 
-def as_complaint(reading: ClauseReading, tokens: Sequence[str], scene: Scene, notes: list[str]) -> ClauseReading:
+def as_complaint(reading: ClauseReading, tokens: Sequence[str], scene: Scene, present: frozenset[str],
+                 notes: list[str]) -> ClauseReading:
     """The clause's goals as a statement of how things are (see the module)."""
     goals: list[GoalEntry] = []
     for goal in reading.goals:
@@ -52,7 +53,6 @@ def as_complaint(reading: ClauseReading, tokens: Sequence[str], scene: Scene, no
                 notes.append(f"the {type_name} is said to be dirty: read as cleaned wanted")
     if tuple(goals) == reading.goals:
         return reading
-    present = present_types([o.object_type for o in scene.objects])
     return replace(reading, goals=tuple(goals), actions=actions_for_goals(goals, present))
 
 

@@ -166,7 +166,7 @@ def _is_predicate(token: Any, sentence: Sequence[Any]) -> bool:
             not (token.dep_ == "conj" and any(c.lower_ in ("then", "next", "finally") for c in token.children)):
         return False  # "so it gets cold": a state said of something, part of the request before it; but "and
         # then the box gets closed" is a request of its own
-    speaker = any(c.dep_ in ("nsubj", "nsubjpass") and c.lower_ in ("i", "we") for c in token.children)
+    speaker = any(c.dep_ in ("nsubj", "nsubjpass") and c.lower_ in _FIRST_PERSON for c in token.children)
     if speaker and (token.lower_ in STATE_WORDS or (token.tag_ in ("VBN", "JJ") and any(
             c.dep_ in ("aux", "auxpass") and _lemma(c) == "be" for c in token.children))):
         return False  # "I'm chilled to the bone", "I'm shattered": how the speaker feels, not a request
@@ -561,7 +561,7 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
         drop.update(g.i for c in said_of for g in c.children if g.dep_ == "case")
     drop |= _trailing_politeness(tokens, predicate)
     words = _words(tokens, drop, predicate, verb, negated)
-    aside = subject is not None and subject.lower_ in ("i", "we") and intent is None and not front and \
+    aside = subject is not None and subject.lower_ in _FIRST_PERSON and intent is None and not front and \
         lemma not in vocab.wrappers | vocab.light_verbs and verb == predicate.lower_
     if unknown and len(words) > 1 and words[0] == unknown:
         words = words[1:]
@@ -593,7 +593,8 @@ _OWN_PLACE = frozenset({Intent.PUT, Intent.TRASH, Intent.CHILL, Intent.HEAT, Int
 #: Intents that move nothing: a place said with them is where the thing is.
 _NO_PLACE = frozenset({Intent.BREAK, Intent.SLICE, Intent.OPEN, Intent.CLOSE, Intent.SWITCH_ON, Intent.SWITCH_OFF})
 #: Subjects that are the speaker or the helper: their clauses are requests or wishes, not how things are.
-_SPEAKERS = frozenset({"i", "we", "you", "u", "ya", "someone", "somebody", "anyone", "anybody", "everyone", "one"})
+_FIRST_PERSON = frozenset({"i", "we"})
+_SPEAKERS = _FIRST_PERSON | {"you", "u", "ya", "someone", "somebody", "anyone", "anybody", "everyone", "one"}
 #: "I think my phone's off": verbs of opinion whose clause still says how things are.
 _OPINION = frozenset({"think", "reckon", "guess", "believe", "suppose", "notice", "see", "bet", "swear", "feel"})
 #: Auxiliaries that make a clause say how things should be, not how they are.
@@ -635,7 +636,7 @@ def _names_a_place(prep: Any) -> bool:
 def _describes(predicate: Any, subject: Any, negated: bool) -> bool:
     """"my phone's switched off", "the mug's been sat in the sink", "the credit card is lying on the table":
     a thing as the subject, a participle or past, no modal, no negation - how things are, not a request."""
-    if subject is not None and subject.lower_ in ("i", "we") and _lemma(predicate) == "leave" and \
+    if subject is not None and subject.lower_ in _FIRST_PERSON and _lemma(predicate) == "leave" and \
             predicate.tag_ in ("VBD", "VBN") and not negated:
         return True  # "I left my mobile switched off": how the mobile is now
     if subject is None or subject.lower_ in _SPEAKERS or subject.pos_ not in ("NOUN", "PROPN", "PRON") or negated:

@@ -124,7 +124,7 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
     lost_by_clause: list[list[str]] = []
     for raw_clause in raw:
         reading, lost, said = _read_clause(raw_clause, len(readings), reader, present, context)
-        reading, lost = _as_said(raw_clause, reading, lost, said, scene_types)
+        reading, lost = _as_said(raw_clause, reading, lost, said, scene_types, present)
         if isinstance(scene_types, Scene):
             reading = _only_from_there(reading, raw_clause, reader, scene_types, present, said)
         notes += said
@@ -269,14 +269,14 @@ def _last_state_wins(goals: Sequence[GoalEntry], notes: list[str]) -> tuple[Goal
 
 
 def _as_said(clause: RawClause, reading: ClauseReading, lost: list[str], notes: list[str],
-             scene_types: Sequence[str] | Scene) -> tuple[ClauseReading, list[str]]:
+             scene_types: Sequence[str] | Scene, present: frozenset[str]) -> tuple[ClauseReading, list[str]]:
     """A clause that tells how things are (``complaints``) or that is the speaker talking about themselves:
     what it could not read is no part of a request."""
     words = " ".join(clause.tokens)
     if clause.unknown_verb and not reading.goals and not reading.actions and not clause.aside:
         lost = [clause.unknown_verb, *lost]  # the verb itself was not understood
     if clause.described and isinstance(scene_types, Scene):
-        reading = as_complaint(reading, clause.tokens, scene_types, notes)
+        reading = as_complaint(reading, clause.tokens, scene_types, present, notes)
         if lost and not reading.goals:
             notes.append(f"'{words}' read as how things are: not understood ({'; '.join(lost)}), nothing asked")
             return reading, []
