@@ -223,6 +223,10 @@ def cook(type_name: str, present: frozenset[str], verb: str, via: str | None) ->
     elif (verb in stove_words or via in ("StoveBurner", "Pan", "Pot")) and "StoveBurner" in present:
         vessel = via if via in ("Pan", "Pot") else ("Pot" if verb.startswith("boil") else "Pan")
         result = _on_stove(form, present, GoalState.COOKED, vessel if vessel in present else None)
+        if verb.startswith("boil") and vessel == "Pot" and "Pot" in present and not result.failed:
+            water = fill("Pot", present)  # boiling is in water: the pot is filled before it goes on
+            result = Realized(water.goals + result.goals, water.actions + result.actions,
+                              ("boiling means cooking in a pot of water",), water.failed)
     elif "Microwave" in present:
         actions = (TerminalAction("PutObject", (form, "Microwave")), TerminalAction("SwitchOn", ("Microwave",)))
         result = Realized((GoalEntry(form, (), GoalState.COOKED),), actions)

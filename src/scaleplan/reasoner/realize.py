@@ -35,6 +35,8 @@ def realize(intent: Intent | None, verb: str, groups: Sequence[ObjectGroup], des
         return conv.toast(present)
     if intent == Intent.COFFEE:
         return conv.make_coffee(present)
+    if not groups and intent in (Intent.HEAT, Intent.COOK) and destination in conv.STOVE_VESSELS:
+        return conv.boil_water(destination, present)  # "boil some water in the pot": what is heated is water
     if not groups:
         return conv.Realized(failed=(f"{verb or intent.value} (what?)",))
     parts: list[conv.Realized] = []
