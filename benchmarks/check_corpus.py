@@ -42,7 +42,10 @@ def problems(record: dict[str, object]) -> list[str]:
             if not exists(name):
                 found.append(f"{name} is not in {task.floor_plan}")
         for item in goal.contains:
-            if not knowledge.can_place(item, goal.name, force=True):
+            # contents may be nested: "StoveBurner contains Pot, Potato" is the potato in the pot on the burner
+            holders = [goal.name, *(other for other in goal.contains if other != item
+                                    and knowledge.can_place(other, goal.name, force=True))]
+            if not any(knowledge.can_place(item, holder, force=True) for holder in holders):
                 found.append(f"{item} cannot be placed in {goal.name}")
         flag = _NEEDS.get(goal.state) if goal.state is not None else None
         known = knowledge.canonical_type(goal.name) is not None

@@ -12,7 +12,8 @@ import pytest
 from scaleplan.bench.datasets import load_tasks
 
 CORPUS = Path(__file__).resolve().parents[1] / "corpus"
-SETS = (("household-dev.jsonl", "household-test.jsonl"), ("household2-dev.jsonl", "household2-test.jsonl"))
+SETS = (("household-dev.jsonl", "household-test.jsonl"), ("household2-dev.jsonl", "household2-test.jsonl"),
+        ("household3-dev.jsonl", "household3-test.jsonl"))
 FILES = [name for pair in SETS for name in pair]
 
 
@@ -44,3 +45,18 @@ def test_every_ground_truth_fits_its_floor_plan(name: str, data_dir: Path) -> No
     records = [json.loads(line) for line in (CORPUS / name).read_text("utf-8").splitlines() if line.strip()]
     found = {str(r["id"]): problems(r) for r in records}
     assert not {k: v for k, v in found.items() if v}
+
+
+def test_the_checker_allows_nested_contents_and_refuses_a_misplacement(data_dir: Path) -> None:
+    sys.path.insert(0, str(CORPUS.parent / "benchmarks"))
+    try:
+        from check_corpus import problems
+    finally:
+        sys.path.pop(0)
+
+    def record(contains: list[str]) -> dict[str, object]:
+        return {"id": "x", "floor_plan": "FloorPlan5", "category": "complex", "task": "boil the potato",
+                "robot list": [1], "object_states": [{"name": "StoveBurner", "contains": contains, "state": None}]}
+
+    assert problems(record(["Pot", "Potato"])) == []  # the potato in the pot on the burner
+    assert problems(record(["Potato"])) == ["Potato cannot be placed in StoveBurner"]

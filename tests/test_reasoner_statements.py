@@ -167,3 +167,24 @@ def test_a_category_from_a_place_means_the_ones_there() -> None:
         SceneObject("Drawer|1", "Drawer", flags=R, openable=True),
     ))
     assert goals("Put the cutlery from the sink in the drawer.", scene) == ["Drawer contains Fork, Spoon"]
+
+
+@pytest.mark.parametrize("text", ["Can you make the room dark, please?", "I go to sleep now, good night!"])
+def test_a_vague_verb_over_no_thing_is_read_as_a_wish(text: str) -> None:
+    assert goals(text, living_room()) == ["LightSwitch is OFF"]
+
+
+def test_a_request_for_a_thing_the_scene_lacks_stays_a_failed_request() -> None:
+    reading = interpret("Put the apple in the dishwasher", kitchen(), similarity=StringSimilarity())
+    assert not reading.goals and "dishwasher" in reading.ungrounded
+
+
+def test_size_words_tell_the_lights_apart() -> None:
+    scene = Scene("test-lamps", "living_room", (
+        SceneObject("LightSwitch|1", "LightSwitch", is_toggled=True),
+        SceneObject("DeskLamp|1", "DeskLamp"),
+        SceneObject("FloorLamp|1", "FloorLamp"),
+    ))
+    assert goals("Turn off the big light and switch on the little lamp.", scene) == [
+        "LightSwitch is OFF", "DeskLamp is ON"]
+    assert goals("Switch on the standard lamp", scene) == ["FloorLamp is ON"]

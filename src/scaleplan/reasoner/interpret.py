@@ -213,6 +213,10 @@ def _clauses(frames: Sequence[Frame]) -> list[RawClause]:
     return out
 
 
+#: "I go to sleep", "we're going to bed": 'go' with a place is read as 'put', and with no thing it is a wish.
+_GOING = frozenset({"go", "goes", "going", "gone", "went"})
+
+
 def _with_needs(text: str, readings: list[ClauseReading], sources: Sequence[str], lost: list[list[str]],
                 scene_types: Sequence[str] | Scene, present: frozenset[str], notes: list[str]) -> list[ClauseReading]:
     """Wishes and situations ("I'm off to bed", "guests at eight"): goals from household knowledge.
@@ -220,9 +224,13 @@ def _with_needs(text: str, readings: list[ClauseReading], sources: Sequence[str]
     A clause that asked for nothing is read against the knowledge; when no clause asked for anything,
     the whole instruction is. What the knowledge explains is no longer counted as not understood."""
     readings = list(readings)
-    # a clause that asked for nothing, or asked to "make" something the reader does not know ("make a sandwich")
+    # a clause that asked for nothing, or whose vague verb came to nothing ("make a sandwich", "make the room
+    # dark", "I go to sleep now"); not "turn on the shower" with no shower head, nor "put the apple in the
+    # dishwasher" with no apple: those are requests that failed
     empty = [i for i, r in enumerate(readings) if not r.goals and not r.actions and
-             (r.intent is None or (r.intent == Intent.MAKE.value and lost[i]))]
+             (r.intent is None or (r.intent == Intent.MAKE.value and lost[i]) or "make (what?)" in lost[i]
+              or (r.intent == Intent.PUT.value and any(w.endswith("(what?)") for w in lost[i])
+                  and _GOING & set(tokenize(sources[i] or r.text))))]
     if not empty:
         return readings
     whole = len(empty) == len(readings) or not any(r.goals or r.actions for r in readings)

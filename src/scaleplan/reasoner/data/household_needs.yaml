@@ -57,6 +57,7 @@ roles:
   reading_material: {types: [Book, Newspaper]}
   hot_drink_vessel: {types: [Mug, Cup]}
   drinking_vessel: {types: [Cup, Mug]}
+  cold_drink_vessel: {types: [Cup, Mug, Bottle]}
   coffee_maker: {types: [CoffeeMachine]}
   fridge: {types: [Fridge]}
   bottled_drink: {types: [WineBottle, Bottle]}
@@ -74,6 +75,7 @@ roles:
     types: [Apple, AppleSliced, Bread, BreadSliced, Egg, EggCracked, Lettuce, LettuceSliced, Potato, PotatoSliced,
             Tomato, TomatoSliced]
   food_storage: {types: [Fridge]}
+  bottle: {types: [Bottle]}
   condiment: {types: [SaltShaker, PepperShaker]}
   pantry: {types: [Cabinet, Shelf, Drawer]}
   toast: {types: [BreadSliced]}
@@ -195,7 +197,8 @@ needs:
     cues:
       strong: [go to bed, off to bed, head to bed, heading to bed, bedtime, time for bed, go to sleep, get some sleep,
                turn in for the night, call it a night, goodnight, good night, nap, sleep, asleep, tired, sleepy,
-               exhausted, knackered]
+               exhausted, knackered, a lie in, lie-in tomorrow, snooze, kip, doze, forty winks, shut-eye, sleep days,
+               sleep during the day]
       weak: [bed, night, late]
     examples:
       - I'm going to bed now
@@ -411,8 +414,10 @@ needs:
       - I'm craving a frosty glass of cola
       - can I get a drink with ice in it
     goals:
-      - {role: drinking_vessel, pick: first, state: FILLED, why: a drink needs a filled glass}
-      - {role: drinking_vessel, pick: first, state: COLD, why: chilled in the fridge}
+      - {role: drinking_vessel, pick: first, state: FILLED, unless_named: [bottle], why: a drink needs a filled glass}
+      - {role: drinking_vessel, pick: first, state: COLD, unless_named: [bottle], why: chilled in the fridge}
+      - {role: bottle, pick: first, named: only, state: FILLED, why: "the bottle named, filled"}
+      - {role: bottle, pick: first, named: only, into: food_storage, why: and put in the fridge to chill}
 
   thirsty:
     description: thirst, a glass of water
@@ -841,7 +846,8 @@ needs:
   bath:
     description: taking a bath
     cues:
-      strong: [take a bath, have a bath, run a bath, bath time, bathtime, bubble bath, soak in the tub]
+      strong: [take a bath, have a bath, run a bath, bath time, bathtime, bubble bath, soak in the tub, long soak,
+               a soak, hot soak]
       weak: [bath, tub, soak]
     examples:
       - I'd like to take a bath
@@ -1524,6 +1530,23 @@ needs:
     goals:
       - {role: perishable_food, named: prefer, into: food_storage, when: [not_in_fridge],
          why: "food that would spoil into the fridge, the food named if any"}
+
+  pests:
+    description: ants, flies or mice in the kitchen, drawn by food left out
+    cues:
+      strong: [ants, ant trail, line of ants, flies, fruit flies, mice, mouse droppings, cockroach, cockroaches,
+               roaches, bugs everywhere, pests, vermin, wasps]
+      weak: [bugs, insects, crawling]
+    examples:
+      - there are ants all over the counter
+      - the fruit flies are back around the bowl
+      - I think we've got mice again
+      - bugs keep getting at the food on the side
+      - something has been nibbling the bread
+      - insects are swarming round the worktop
+    goals:
+      - {role: perishable_food, named: prefer, into: food_storage, when: [not_in_fridge],
+         why: "food left out draws pests: into the fridge, the food named if any"}
 
   need_light:
     description: too dark to see
