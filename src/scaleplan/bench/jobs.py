@@ -50,6 +50,7 @@ class Cause(enum.Enum):
     GROUNDING = "grounding"  # propose/filter failed, words not grounded, or a clean run met the wrong goals
     MISSING_PRECONDITION = "missing-precondition"  # no plan reaches the goal, or the validator/executor saw one unmet
     ALLOCATION = "allocation"  # no robot or coalition can do a subtask, or integration failed
+    IMPOSSIBLE = "impossible-in-simulator"  # no robot could reach a goal in AI2-THOR (a type lacks the capability)
     EXECUTION = "execution"  # the simulator refused a step
     ERROR = "error"  # an exception inside the job
     TIMEOUT = "timeout"  # the job ran out of --job-timeout, or a planner ran out of time

@@ -13,7 +13,7 @@ from collections.abc import Mapping
 
 from scaleplan.bench.datasets import BenchmarkTask
 from scaleplan.bench.jobs import Cause, JobKey, JobResult, JobStatus
-from scaleplan.pipeline.outcome import PlanOutcome, Stage
+from scaleplan.pipeline.outcome import FailureReason, PlanOutcome, Stage
 from scaleplan.pipeline.report import trace_jsonl
 from scaleplan.scoring.metrics import TaskScore, score_task
 from scaleplan.scoring.understanding import understanding
@@ -59,7 +59,8 @@ def is_precondition_error(message: str) -> bool:
 def failure_cause(outcome: PlanOutcome, score: TaskScore | None, execution: ExecutionResult | None) -> Cause:
     """Why a job did not complete.
 
-    Timeout (a planner ran out of time), grounding (propose/filter, ungrounded words, or a clean
+    Impossible in the simulator (no robot could reach a goal in AI2-THOR, :mod:`scaleplan.pipeline.explain`),
+    timeout (a planner ran out of time), grounding (propose/filter, ungrounded words, or a clean
     run that met the wrong goals), missing precondition (no plan for a subtask, the validator or
     the simulator said a precondition was unmet), allocation (allocate/integrate, or no robot can
     do a subtask that has a plan), execution (the simulator refused a step for another reason).
@@ -68,6 +69,10 @@ def failure_cause(outcome: PlanOutcome, score: TaskScore | None, execution: Exec
         return Cause.NONE
     failure = outcome.failure
     if failure is not None:
+        if failure.reason is FailureReason.IMPOSSIBLE_IN_SIMULATOR:
+            return Cause.IMPOSSIBLE
+        if failure.reason is FailureReason.BEYOND_THE_TEAM:
+            return Cause.ALLOCATION
         if any(w in failure.message for w in TIMEOUT_WORDS):
             return Cause.TIMEOUT  # a planner (or grounding) ran out of time: says nothing about the task
         if failure.stage in (Stage.PROPOSE, Stage.FILTER):

@@ -141,10 +141,20 @@ class TidyUp:
     left: tuple[str, ...] = ()
 
 
+class FailureReason(enum.Enum):
+    """Why no plan was found, when it is known (``"reason"`` of the failure in plan.json and ``--json``)."""
+
+    IMPOSSIBLE_IN_SIMULATOR = "impossible-in-simulator"
+    """No robot could do it in AI2-THOR: an object type lacks the capability, or the placement rules forbid it."""
+    BEYOND_THE_TEAM = "beyond-the-team"
+    """A robot with the right skills and strength could, this team cannot (a skill missing, an object too heavy)."""
+
+
 @dataclass(frozen=True)
 class StageFailure:
     stage: Stage
     message: str
+    reason: FailureReason | None = None
 
 
 class StageFailed(Exception):
@@ -156,19 +166,21 @@ class StageFailed(Exception):
 
     >>> failed = StageFailed(Stage.DECOMPOSE, "no robot can do s1", subtasks=())
     >>> failed.failure, dict(failed.had)
-    (StageFailure(stage=<Stage.DECOMPOSE: 'decompose'>, message='no robot can do s1'), {'subtasks': ()})
+    (StageFailure(stage=<Stage.DECOMPOSE: 'decompose'>, message='no robot can do s1', reason=None), {'subtasks': ()})
     """
 
-    def __init__(self, stage: Stage, message: str, *, notes: tuple[str, ...] = (), **had: object) -> None:
+    def __init__(self, stage: Stage, message: str, *, notes: tuple[str, ...] = (),
+                 reason: FailureReason | None = None, **had: object) -> None:
         super().__init__(f"{stage.value}: {message}")
         self.stage = stage
         self.message = message
         self.notes = notes
+        self.reason = reason
         self.had: Mapping[str, object] = MappingProxyType(had)
 
     @property
     def failure(self) -> StageFailure:
-        return StageFailure(self.stage, self.message)
+        return StageFailure(self.stage, self.message, self.reason)
 
 
 @dataclass(frozen=True)

@@ -28,8 +28,9 @@ def outcome_json(outcome: PlanOutcome) -> dict[str, Any]:
         "scene": outcome.scene,
         "mode": outcome.mode.value,
         "ok": outcome.ok,
-        "failure": None if outcome.failure is None else {"stage": outcome.failure.stage.value,
-                                                         "message": outcome.failure.message},
+        "failure": None if outcome.failure is None else {
+            "stage": outcome.failure.stage.value, "message": outcome.failure.message,
+            "reason": outcome.failure.reason.value if outcome.failure.reason is not None else None},
         "goals": [str(g) for g in proposal.goals] if proposal else [],
         "terminal_actions": [str(a) for a in proposal.terminal_actions] if proposal else [],
         "not_understood": list(proposal.ungrounded) if proposal else [],

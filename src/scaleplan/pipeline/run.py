@@ -44,9 +44,11 @@ from scaleplan.pddl.write import domain_to_pddl, problem_to_pddl
 from scaleplan.pipeline import translate
 from scaleplan.pipeline.allocate import Allocation, AllocationTask, Option, allocate
 from scaleplan.pipeline.decompose import decompose_offline
+from scaleplan.pipeline.explain import beyond_the_simulator, beyond_the_team
 from scaleplan.pipeline.integrate import ground_schedule, grounded_steps, integrate, step_subtasks, to_schedule
 from scaleplan.pipeline.outcome import (
     ExecutionRepair,
+    FailureReason,
     Mode,
     PlanOutcome,
     Proposal,
@@ -274,15 +276,33 @@ def _decompose_by_planner(job: Job, proposal: Proposal, grounded: GroundedTask,
     with failing_as(Stage.DECOMPOSE, InputError):
         subtasks, options = decompose_offline(grounded, proposal, filtered, job.team, planner=request.planner,
                                               timeout=request.planner_timeout, solver=solver)
-    stuck = [f"{s.id} ({s.description}): {options[s.id].failure}" for s in subtasks if not options[s.id].plans]
+    stuck = [s for s in subtasks if not options[s.id].plans]
     if stuck:
-        raise StageFailed(Stage.DECOMPOSE, "no robot or pair of robots can do " + "; ".join(stuck), subtasks=subtasks)
+        raise _no_plan(job, stuck, {s.id: options[s.id].failure for s in stuck}, subtasks)
 
     def produce(subtask: Subtask, robots: tuple[str, ...], state: State) -> tuple[GroundAction, ...] | str:
         result = solver.solve(state, [hp.pddl_names[r] for r in robots], subtask.goal)
         return result.plan if result.solved else result.message
 
     return Decomposition(subtasks, {s.id: options[s.id].options() for s in subtasks}, produce)
+
+
+def _no_plan(job: Job, stuck: list[Subtask], why: Mapping[str, str], subtasks: tuple[Subtask, ...]) -> StageFailed:
+    """Subtasks without a plan, said in the user's words when AI2-THOR itself or the team is the reason
+    (:mod:`scaleplan.pipeline.explain`), else with the planner's message."""
+    goal = tuple(dict.fromkeys(lit for s in stuck for lit in s.goal))
+    force = job.request.force_action
+    impossible = beyond_the_simulator(job.domain, job.scene, goal, force_action=force)
+    if impossible:
+        return StageFailed(Stage.DECOMPOSE, "; ".join(impossible), reason=FailureReason.IMPOSSIBLE_IN_SIMULATOR,
+                           subtasks=subtasks)
+    which = "; ".join(f"{s.id} ({s.description})" for s in stuck)
+    lacking = beyond_the_team(job.domain, job.scene, job.team, goal, force_action=force)
+    if lacking:
+        return StageFailed(Stage.DECOMPOSE, f"no robot or pair of robots can do {which}: {'; '.join(lacking)}",
+                           reason=FailureReason.BEYOND_THE_TEAM, subtasks=subtasks)
+    said = "; ".join(f"{s.id} ({s.description}): {why[s.id]}" for s in stuck)
+    return StageFailed(Stage.DECOMPOSE, "no robot or pair of robots can do " + said, subtasks=subtasks)
 
 
 def _decompose_by_model(job: Job, proposal: Proposal, grounded: GroundedTask,
