@@ -226,7 +226,12 @@ def render(hp: HouseholdProblem, action: GroundAction) -> str:
         shown = [a for a in action.args if not a.startswith(("kind-", "mass-"))]
         return f"{action.name}({', '.join(hp.name_of(a) for a in shown)})"
     skill, _, objects = spec
-    return f"{skill}({', '.join(hp.name_of(action.args[i]) for i in objects)})"
+    names = [hp.name_of(action.args[i]) for i in objects]
+    kinds = [hp.kinds[a] for a in action.args if a in hp.kinds]
+    if names and kinds and knowledge.base_type(kinds[0]) == hp.type_of(action.args[objects[0]]) != kinds[0]:
+        # the object's kind argument says it is in pieces (PutObject of a sliced tomato): name the pieces
+        names[0] = kinds[0] if names[0] == hp.type_of(action.args[objects[0]]) else f"{kinds[0]} ({names[0]})"
+    return f"{skill}({', '.join(names)})"
 
 
 def _check_skill(skill: str, args: Sequence[str]) -> str:

@@ -16,7 +16,7 @@ from collections.abc import Mapping, Sequence
 from scaleplan.pages.svg import colour, esc, html_table, legend, page, svg, text
 from scaleplan.pipeline.outcome import PlanOutcome
 from scaleplan.robots import SKILLS
-from scaleplan.schedule import Schedule, Step
+from scaleplan.schedule import Schedule
 from scaleplan.sim.executor import ExecutionResult
 
 Point = tuple[float, float, float]
@@ -24,10 +24,6 @@ Point = tuple[float, float, float]
 
 def skill_colour(skill: str) -> str:
     return colour(SKILLS.index(skill)) if skill in SKILLS else "#999999"
-
-
-def _short(step: Step) -> str:
-    return f"{step.skill}({', '.join(a.split('|')[0] for a in step.args)})"
 
 
 def gantt_svg(outcome: PlanOutcome) -> str:
@@ -74,7 +70,7 @@ def gantt_svg(outcome: PlanOutcome) -> str:
         tip = f"{step}" + (f" - FAILED: {error}" if error is not None else "")
         parts.append(f'<rect{outline} x="{x:.1f}" y="{y:.1f}" width="{unit - 4:.1f}" height="{box_h:.1f}" '
                      f'rx="4" fill="{skill_colour(step.skill)}"><title>{esc(tip)}</title></rect>')
-        label = _short(step)
+        label = outcome.call_of(step)
         room = int((unit - 10) / 6)
         parts.append(text(x + 4, y + box_h / 2 + 4, label if len(label) <= room else label[: room - 1] + "…",
                           size=10, css="on-bar"))

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 
 from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.model import Literal
-from scaleplan.schedule import Schedule
+from scaleplan.schedule import Schedule, Step
 from scaleplan.task import GoalEntry, TerminalAction
 
 if TYPE_CHECKING:
@@ -212,6 +212,14 @@ class PlanOutcome:
     """What the stages left out or assumed, in words (parts of the instruction not grounded, ...)."""
     step_subtasks: tuple[tuple[int, str, str], ...] = ()
     """``(time, robot, subtask)`` per schedule step: which subtask the step serves."""
+    step_calls: tuple[tuple[int, str, str], ...] = ()
+    """``(time, robot, call)`` per schedule step as plan.json says it, a piece named as the piece it acts on
+    ("PickupObject(TomatoSliced_0)"; the schedule's args keep the whole object's id)."""
+
+    def call_of(self, step: Step) -> str:
+        """How the step reads: its ``step_calls`` entry, else its skill and object types."""
+        said = {(t, r): c for t, r, c in self.step_calls}.get((step.time, step.robot))
+        return said or f"{step.skill}({', '.join(a.split('|')[0] for a in step.args)})"
     artefacts: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
     """The files of ``--out`` by name: plan.json, plan.py, domain.pddl, problem.pddl, calls.jsonl, ..."""
 

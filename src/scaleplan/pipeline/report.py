@@ -53,7 +53,8 @@ def outcome_json(outcome: PlanOutcome) -> dict[str, Any]:
                      "removed": [str(a) for a in r.removed]} for r in outcome.repairs],
         "tidy": None if outcome.tidy is None else {"done": list(outcome.tidy.done), "left": list(outcome.tidy.left)},
         "schedule": [] if outcome.schedule is None else [
-            {"time": s.time, "robot": s.robot, "skill": s.skill, "args": list(s.args)} for s in outcome.schedule.steps],
+            {"time": s.time, "robot": s.robot, "skill": s.skill, "args": list(s.args), "call": outcome.call_of(s)}
+            for s in outcome.schedule.steps],
         "makespan": None if outcome.schedule is None else outcome.schedule.makespan,
         "seconds": {k: round(v, 4) for k, v in sorted(outcome.seconds.items())},
         "model_seconds": round(outcome.model_seconds, 4),
@@ -117,8 +118,7 @@ def render_outcome(console: Console, outcome: PlanOutcome) -> None:
         for robot in robots:
             timeline.add_column(m(robot))
         for t in range(outcome.schedule.makespan):
-            cells = {s.robot: m(f"{s.skill}({', '.join(a.split('|')[0] for a in s.args)})")
-                     for s in outcome.schedule.at(t)}
+            cells = {s.robot: m(outcome.call_of(s)) for s in outcome.schedule.at(t)}
             timeline.add_row(str(t), *(cells.get(r, "") for r in robots))
         console.print(timeline)
     for fix in outcome.repairs:

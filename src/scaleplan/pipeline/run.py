@@ -127,7 +127,9 @@ def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
         schedule = run.stage(Stage.TRANSLATE, to_schedule, grounded.hp, checked.timed)
         steps = step_subtasks(grounded.hp, checked.timed)
         run.record(schedule=schedule, step_subtasks=steps)
-        run.keep(run.stage(Stage.TRANSLATE, _translate, job, proposal, checked, schedule, steps))
+        files, calls = run.stage(Stage.TRANSLATE, _translate, job, proposal, checked, schedule, steps)
+        run.keep(files)
+        run.record(step_calls=calls)
         if request.execute:
             with _simulator(job, simulator) as sim:
                 execution, fixes = run.stage(Stage.EXECUTE, stages.execute, job, sim, schedule)
@@ -408,9 +410,9 @@ def _tidy(job: Job, run: _Run, checked: Checked, grounded: GroundedTask, filtere
 
 
 def _translate(job: Job, proposal: Proposal, checked: Checked, schedule: Schedule,
-               steps: tuple[tuple[int, str, str], ...]) -> Artefacts:
-    """plan.json and plan.py; the translator re-checks skills and robots, so a schedule that slipped past
-    them is a recorded failure."""
+               steps: tuple[tuple[int, str, str], ...]) -> tuple[Artefacts, tuple[tuple[int, str, str], ...]]:
+    """plan.json and plan.py, and each step as plan.json says it (pieces named as pieces); the translator
+    re-checks skills and robots, so a schedule that slipped past them is a recorded failure."""
     request = job.request
     about = translate.plan_context(
         instruction=request.instruction, scene_spec=request.scene if isinstance(request.scene, str) else job.scene.name,
@@ -420,7 +422,8 @@ def _translate(job: Job, proposal: Proposal, checked: Checked, schedule: Schedul
     with failing_as(Stage.TRANSLATE, InputError):
         document, script = translate.translate(schedule, job.team, job.scene, force_action=request.force_action,
                                                about=about)
-    return {"plan.json": json.dumps(document, indent=2, sort_keys=True) + "\n", "plan.py": script}
+    calls = tuple((int(s["time"]), str(s["robot"]), str(s["call"])) for s in document["steps"] if "call" in s)
+    return {"plan.json": json.dumps(document, indent=2, sort_keys=True) + "\n", "plan.py": script}, calls
 
 
 def _execute_as_written(job: Job, sim: Simulator, schedule: Schedule) -> Executed:

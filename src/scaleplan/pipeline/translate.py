@@ -98,12 +98,27 @@ def _expanded(record: SkillRecord, initial: frozenset[str]) -> dict[str, Any]:
     return {"primitives": [_primitive_entry(c, initial) for c in record.calls]}
 
 
+def _call(step: Step, entry: Mapping[str, Any], held: dict[tuple[str, str], str]) -> str:
+    """The step as people read it, a piece named as the piece it acts on ("PickupObject(TomatoSliced_0)"):
+    the piece its primitives name, or for the object in hand, the piece the robot picked up."""
+    pieces = {p["piece"]["of"]: p["piece"]["recorded"] for p in entry.get("primitives", ()) if "piece" in p}
+    names = []
+    for i, arg in enumerate(step.args):
+        piece = pieces.get(arg) or (held.get((step.robot, arg)) if i == 0 else None)
+        names.append((piece or arg).rpartition("|")[2] if piece else arg.split("|")[0])
+        if piece and step.skill == "PickupObject":
+            held[(step.robot, arg)] = piece
+    return f"{step.skill}({', '.join(names)})"
+
+
 def plan_document(schedule: Schedule, team: Team, scene: str, expansion: Expansion | None = None,
                   initial_ids: frozenset[str] = frozenset(), about: Mapping[str, Any] | None = None
                   ) -> dict[str, Any]:
     """The JSON plan: scene, robots, makespan, and time-indexed steps in execution order (with their
-    primitives when ``expansion`` is given; ``initial_ids`` are the scene's objects, to tell pieces),
-    and the fields of ``about`` (:func:`plan_context`: what the plan is for)."""
+    primitives when ``expansion`` is given; ``initial_ids`` are the scene's objects, to tell pieces; then
+    ``call`` says the step with a piece named as the piece, "PickupObject(TomatoSliced_0)", while ``args`` keep
+    the whole object's id, which the executor resolves to a piece at run time), and the fields of ``about``
+    (:func:`plan_context`: what the plan is for)."""
     names = {r.name for r in team}
     for step in schedule.steps:
         if step.skill not in SKILLS:
@@ -111,10 +126,12 @@ def plan_document(schedule: Schedule, team: Team, scene: str, expansion: Expansi
         if step.robot not in names:
             raise InputError(f"cannot translate {step}: {step.robot} is not in the team ({', '.join(sorted(names))})")
     steps = []
+    held: dict[tuple[str, str], str] = {}  # (robot, whole object's id) -> the piece it holds
     for s in execution_order(schedule, team):
         entry: dict[str, Any] = {"time": s.time, "robot": s.robot, "skill": s.skill, "args": list(s.args)}
         if expansion is not None and s in expansion:
             entry.update(_expanded(expansion[s], initial_ids))
+            entry["call"] = _call(s, entry, held)
         steps.append(entry)
     return {
         "format": PLAN_FORMAT,

@@ -18,7 +18,7 @@ Receptacle arguments of PutObject (and the basin of CleanObject) read ``Sink`` a
 ``SinkBasin`` and ``Bathtub`` as ``BathtubBasin``, where AI2-THOR puts things.
 
 Sliced pieces: PickupObject of ``"TomatoSliced"``, or of a Tomato that is already
-sliced (its id or its type), picks a ``<tomatoId>|TomatoSliced_k`` piece that no
+sliced (its id or its type; likewise a broken Egg's ``EggCracked``), picks a ``<tomatoId>|TomatoSliced_k`` piece that no
 PickupObject of this episode used yet (lowest ``k`` first; the nearest piece when
 several originals were sliced).
 """
@@ -31,7 +31,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cache
 
-from scaleplan.world.knowledge import base_type, canonical_type
+from scaleplan.world.knowledge import base_type, canonical_type, object_type
 
 ObjectMeta = Mapping[str, object]
 
@@ -73,6 +73,19 @@ def distance(a: tuple[float, float, float] | None, b: tuple[float, float, float]
     return math.dist(a, b)
 
 
+def in_pieces(meta: ObjectMeta) -> bool:
+    """Whether an object was cut or cracked into pieces: sliced, or broken where breaking makes pieces (an Egg
+    gives EggCracked; a broken Mug stays a Mug).
+
+    >>> in_pieces({"objectType": "Egg", "isBroken": True}), in_pieces({"objectType": "Mug", "isBroken": True})
+    (True, False)
+    """
+    if meta.get("isSliced") is True:
+        return True
+    kind = canonical_type(str(meta.get("objectType", "")))
+    return meta.get("isBroken") is True and kind is not None and object_type(kind).broken_type is not None
+
+
 _PIECE_INDEX = re.compile(r"_(\d+)$")
 
 
@@ -109,7 +122,7 @@ class ObjectResolver:
             raise ResolutionError("empty object name")
         if wanted in by_id:
             meta = by_id[wanted]
-            if pickup and meta.get("isSliced") is True:
+            if pickup and in_pieces(meta):
                 return self._piece_of([meta], objects, robot_position, held_elsewhere)
             return meta
         key = type_key(wanted)
@@ -126,7 +139,7 @@ class ObjectResolver:
             pieces = [o for o in candidates if str(o.get("objectId")) not in self.used_pieces]
             if candidates and base_key(wanted) != type_key(wanted):  # a piece type such as TomatoSliced
                 candidates = pieces
-            elif candidates and all(o.get("isSliced") is True for o in candidates):
+            elif candidates and all(in_pieces(o) for o in candidates):
                 return self._piece_of(candidates, objects, robot_position, held_elsewhere)
         if not candidates:
             if "|" in wanted:
@@ -138,7 +151,7 @@ class ObjectResolver:
             chosen = min(
                 candidates, key=lambda o: (distance(robot_position, position(o.get("position"))), o["objectId"])
             )
-        if pickup and chosen.get("isSliced") is True:
+        if pickup and in_pieces(chosen):
             return self._piece_of([chosen], objects, robot_position, held_elsewhere)
         return chosen
 

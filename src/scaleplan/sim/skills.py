@@ -39,6 +39,7 @@ from scaleplan.sim.resolve import (
     ResolutionError,
     base_key,
     distance,
+    in_pieces,
     position,
     type_key,
 )
@@ -209,8 +210,8 @@ def go_to_object(run: SkillRunner, attempt: SkillAttempt, robot: Robot, agent: i
     _arity(args, 1, 1, "GoToObject")
     target = run.resolve(attempt, agent, args[0])
     object_id = str(target["objectId"])
-    if target.get("isSliced") is True:
-        # A sliced original is hidden in AI2-THOR; going to it means going to its pieces.
+    if in_pieces(target):
+        # A sliced original (or a broken Egg) is hidden in AI2-THOR; going to it means going to its pieces.
         ids = (str(o.get("objectId", "")) for o in run.objects())
         pieces = sorted(i for i in ids if i.startswith(object_id + "|"))
         object_id = pieces[0] if pieces else object_id
