@@ -161,7 +161,9 @@ def test_a_decompose_failure_keeps_the_subtasks() -> None:
     solo = (Robot("solo", frozenset({"GoToObject", "SwitchOn", "SwitchOff"})),)
     outcome, artefacts = plan_instruction(PlanRequest(TASK, robots=solo))
     _assert_recorded(outcome, artefacts, Stage.DECOMPOSE, "no robot or pair of robots can do s1",
-                     Cause.MISSING_PRECONDITION)  # "no action can make (in apple_1 fridge_1) true" for solo
+                     Cause.ALLOCATION)  # the team lacks the skills (pipeline/explain.py), the plan itself exists
+    assert outcome.failure is not None and "no robot on this team can PickupObject or PutObject " \
+        "(solo: GoToObject, SwitchOn, SwitchOff)" in outcome.failure.message
     assert len(outcome.subtasks) == 2 and not outcome.subtask_options  # what the stage had, recorded
     assert outcome.filtered is not None and "problem.pddl" in artefacts
 

@@ -116,15 +116,19 @@ def beyond_the_team(domain: Domain, scene: Scene, team: Team, goal: Iterable[Lit
     unreached = tuple(lit for lit in goal if not _World.of(domain, hp, goal).reachable(lit))
     if not unreached:
         return ()
-    said: list[str] = []
     have = frozenset().union(*(r.skills for r in team))
+    needed = []
     for skill in (s for s in SKILLS if s not in have):
         without = Robot(ANYONE.name, ANYONE.skills - {skill})
         lacking = household.problem_from_scene(scene, (without,), force_action=force_action)
         if not all(_World.of(domain, lacking, unreached).reachable(lit) for lit in unreached):
-            said.append(f"no robot on this team can {skill} ({_skills(team)})")
-    said += _too_heavy(hp, scene, team, unreached)
-    return tuple(said)
+            needed.append(skill)
+    said = [f"no robot on this team can {_either(needed)} ({_skills(team)})"] if needed else []
+    return (*said, *_too_heavy(hp, scene, team, unreached))
+
+
+def _either(skills: list[str]) -> str:
+    return skills[0] if len(skills) == 1 else f"{', '.join(skills[:-1])} or {skills[-1]}"
 
 
 def _skills(team: Team) -> str:
