@@ -13,6 +13,7 @@ from rich.console import Console
 from scaleplan.bench.jobs import Cause
 from scaleplan.bench.results import failure_cause
 from scaleplan.domains import household, load_domain
+from scaleplan.llm.scripted import ScriptedModel
 from scaleplan.pddl.model import Atom, Literal
 from scaleplan.pipeline.explain import ANYONE, beyond_the_simulator, beyond_the_team
 from scaleplan.pipeline.outcome import FailureReason, PlanOutcome, Stage
@@ -63,6 +64,25 @@ def test_an_instruction_asking_for_the_impossible_is_explained() -> None:
     assert outcome.failure is not None and outcome.failure.reason is FailureReason.IMPOSSIBLE_IN_SIMULATOR
     assert "'CounterTop_1 has been washed'" in outcome.failure.message
     assert "failed at decompose: making 'CounterTop_1 has been washed' true is not something" in _printed(outcome)
+
+
+def test_a_models_answer_about_an_impossible_goal_fails_for_the_real_reason() -> None:
+    def step(skill: str, *args: str) -> dict[str, object]:
+        return {"skill": skill, "args": list(args)}
+
+    script = {
+        "propose": [{"terminal_actions": [{"skill": "SliceObject", "args": ["Plate"], "after": []}],
+                     "goals": [{"name": "Plate", "contains": [], "state": "SLICED"}], "ungrounded": []}] * 2,
+        "decompose": [{"subtasks": [{"id": "s1", "description": "slice the plate", "depends_on": [],
+                                     "terminal_actions": [step("SliceObject", "Plate")],
+                                     "steps": [step("GoToObject", "Plate"), step("SliceObject", "Plate")]}]}] * 2,
+        "allocate": [{"allocations": [{"subtask": "s1", "robots": ["robot1"]}]}] * 2,
+    }
+    outcome, _ = plan_instruction(PlanRequest("Slice the plate", scene="kitchen", llm="scripted:x"),
+                                  model=ScriptedModel(script))
+    assert outcome.failure is not None and outcome.failure.reason is FailureReason.IMPOSSIBLE_IN_SIMULATOR
+    assert outcome.failure.message == ("making 'Plate is sliced' true is not something robots can do in AI2-THOR: "
+                                       "Plate cannot be sliced")
 
 
 def test_reachable_goals_are_not_called_impossible() -> None:

@@ -40,6 +40,7 @@ from scaleplan.graph.filtering import FilteredProblem
 from scaleplan.llm import CallLog, ChatModel, make_model
 from scaleplan.pddl.ground import GroundAction, State
 from scaleplan.pddl.model import Domain
+from scaleplan.pddl.model import Literal as GoalLiteral
 from scaleplan.pddl.write import domain_to_pddl, problem_to_pddl
 from scaleplan.pipeline import translate
 from scaleplan.pipeline.allocate import Allocation, AllocationTask, Option, allocate
@@ -307,17 +308,33 @@ def _no_plan(job: Job, stuck: list[Subtask], why: Mapping[str, str], subtasks: t
     return StageFailed(Stage.DECOMPOSE, "no robot or pair of robots can do " + said, subtasks=subtasks)
 
 
+@contextmanager
+def _impossible_first(job: Job, goal: tuple[GoalLiteral, ...]) -> Iterator[None]:
+    """A stage failure whose cause is a goal AI2-THOR cannot reach says that instead (a model's answer about an
+    impossible goal fails its checks, or its plan its validation, for reasons that hide the real one)."""
+    try:
+        yield
+    except StageFailed as failed:
+        impossible = beyond_the_simulator(job.domain, job.scene, goal, force_action=job.request.force_action)
+        if not impossible:
+            raise
+        raise StageFailed(failed.stage, "; ".join(impossible), notes=failed.notes,
+                          reason=FailureReason.IMPOSSIBLE_IN_SIMULATOR, **failed.had) from failed
+
+
 def _decompose_by_model(job: Job, proposal: Proposal, grounded: GroundedTask,
                         filtered: FilteredProblem) -> Decomposition:
     from scaleplan.pipeline import prompted
 
     model, log, instruction, hp = _model(job), job.log, job.request.instruction, grounded.hp
-    if job.request.joint_decompose_allocate:
-        made = prompted.decompose_and_allocate(model, log, instruction, proposal, filtered, hp, job.team)
-        subtasks, plans = _unless_failed(made)
-    else:
-        subtasks, unallocated = _unless_failed(prompted.decompose(model, log, instruction, proposal, filtered, hp))
-        plans = _unless_failed(prompted.allocate(model, log, subtasks, unallocated, job.team, filtered, hp))
+    with _impossible_first(job, grounded.goal):
+        if job.request.joint_decompose_allocate:
+            made = prompted.decompose_and_allocate(model, log, instruction, proposal, filtered, hp, job.team)
+            subtasks, plans = _unless_failed(made)
+        else:
+            subtasks, unallocated = _unless_failed(prompted.decompose(model, log, instruction, proposal, filtered,
+                                                                      hp))
+            plans = _unless_failed(prompted.allocate(model, log, subtasks, unallocated, job.team, filtered, hp))
     by_id = {p.subtask: p for p in plans}
     options = {s.id: (Option(by_id[s.id].robots, len(by_id[s.id].steps)),) for s in subtasks
                if s.id in by_id and by_id[s.id].robots}
@@ -381,8 +398,10 @@ def _repair(job: Job, parts: Decomposition, timed: tuple[TimedAction, ...], grou
     repaired = repair(job.domain, filtered, grounded.hp, parts.subtasks, timed, planner=request.planner,
                       timeout=request.planner_timeout, max_repairs=request.max_repairs)
     if not repaired.validation.valid:
-        raise StageFailed(Stage.VALIDATE, f"the plan is still invalid after repair: {repaired.validation.message}",
-                          timed_plan=repaired.timed, validation=repaired.validation, repairs=repaired.repairs)
+        with _impossible_first(job, grounded.goal):
+            raise StageFailed(Stage.VALIDATE, "the plan is still invalid after repair: "
+                              f"{repaired.validation.message}", timed_plan=repaired.timed,
+                              validation=repaired.validation, repairs=repaired.repairs)
     return Checked(repaired.timed, repaired.validation, repaired.repairs)
 
 
