@@ -113,15 +113,17 @@ def beyond_the_team(domain: Domain, scene: Scene, team: Team, goal: Iterable[Lit
     """
     goal = tuple(goal)
     hp = household.problem_from_scene(scene, team, force_action=force_action)
-    unreached = tuple(lit for lit in goal if not _World.of(domain, hp, goal).reachable(lit))
+    world = _World.of(domain, hp, goal)
+    unreached = tuple(lit for lit in goal if not world.reachable(lit))
     if not unreached:
         return ()
     have = frozenset().union(*(r.skills for r in team))
     needed = []
     for skill in (s for s in SKILLS if s not in have):
         without = Robot(ANYONE.name, ANYONE.skills - {skill})
-        lacking = household.problem_from_scene(scene, (without,), force_action=force_action)
-        if not all(_World.of(domain, lacking, unreached).reachable(lit) for lit in unreached):
+        lacking = _World.of(domain, household.problem_from_scene(scene, (without,), force_action=force_action),
+                            unreached)
+        if not all(lacking.reachable(lit) for lit in unreached):
             needed.append(skill)
     said = [f"no robot on this team can {_either(needed)} ({_skills(team)})"] if needed else []
     return (*said, *_too_heavy(hp, scene, team, unreached))
