@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 
 from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.model import Literal
-from scaleplan.schedule import Schedule
+from scaleplan.schedule import Schedule, Step
 from scaleplan.task import GoalEntry, TerminalAction
 
 if TYPE_CHECKING:
@@ -141,10 +141,20 @@ class TidyUp:
     left: tuple[str, ...] = ()
 
 
+class FailureReason(enum.Enum):
+    """Why no plan was found, when it is known (``"reason"`` of the failure in plan.json and ``--json``)."""
+
+    IMPOSSIBLE_IN_SIMULATOR = "impossible-in-simulator"
+    """No robot could do it in AI2-THOR: an object type lacks the capability, or the placement rules forbid it."""
+    BEYOND_THE_TEAM = "beyond-the-team"
+    """A robot with the right skills and strength could, this team cannot (a skill missing, an object too heavy)."""
+
+
 @dataclass(frozen=True)
 class StageFailure:
     stage: Stage
     message: str
+    reason: FailureReason | None = None
 
 
 class StageFailed(Exception):
@@ -156,19 +166,21 @@ class StageFailed(Exception):
 
     >>> failed = StageFailed(Stage.DECOMPOSE, "no robot can do s1", subtasks=())
     >>> failed.failure, dict(failed.had)
-    (StageFailure(stage=<Stage.DECOMPOSE: 'decompose'>, message='no robot can do s1'), {'subtasks': ()})
+    (StageFailure(stage=<Stage.DECOMPOSE: 'decompose'>, message='no robot can do s1', reason=None), {'subtasks': ()})
     """
 
-    def __init__(self, stage: Stage, message: str, *, notes: tuple[str, ...] = (), **had: object) -> None:
+    def __init__(self, stage: Stage, message: str, *, notes: tuple[str, ...] = (),
+                 reason: FailureReason | None = None, **had: object) -> None:
         super().__init__(f"{stage.value}: {message}")
         self.stage = stage
         self.message = message
         self.notes = notes
+        self.reason = reason
         self.had: Mapping[str, object] = MappingProxyType(had)
 
     @property
     def failure(self) -> StageFailure:
-        return StageFailure(self.stage, self.message)
+        return StageFailure(self.stage, self.message, self.reason)
 
 
 @dataclass(frozen=True)
@@ -200,6 +212,14 @@ class PlanOutcome:
     """What the stages left out or assumed, in words (parts of the instruction not grounded, ...)."""
     step_subtasks: tuple[tuple[int, str, str], ...] = ()
     """``(time, robot, subtask)`` per schedule step: which subtask the step serves."""
+    step_calls: tuple[tuple[int, str, str], ...] = ()
+    """``(time, robot, call)`` per schedule step as plan.json says it, a piece named as the piece it acts on
+    ("PickupObject(TomatoSliced_0)"; the schedule's args keep the whole object's id)."""
+
+    def call_of(self, step: Step) -> str:
+        """How the step reads: its ``step_calls`` entry, else its skill and object types."""
+        said = {(t, r): c for t, r, c in self.step_calls}.get((step.time, step.robot))
+        return said or f"{step.skill}({', '.join(a.split('|')[0] for a in step.args)})"
     artefacts: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
     """The files of ``--out`` by name: plan.json, plan.py, domain.pddl, problem.pddl, calls.jsonl, ..."""
 

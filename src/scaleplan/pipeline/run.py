@@ -40,13 +40,16 @@ from scaleplan.graph.filtering import FilteredProblem
 from scaleplan.llm import CallLog, ChatModel, make_model
 from scaleplan.pddl.ground import GroundAction, State
 from scaleplan.pddl.model import Domain
+from scaleplan.pddl.model import Literal as GoalLiteral
 from scaleplan.pddl.write import domain_to_pddl, problem_to_pddl
 from scaleplan.pipeline import translate
 from scaleplan.pipeline.allocate import Allocation, AllocationTask, Option, allocate
 from scaleplan.pipeline.decompose import decompose_offline
+from scaleplan.pipeline.explain import beyond_the_simulator, beyond_the_team
 from scaleplan.pipeline.integrate import ground_schedule, grounded_steps, integrate, step_subtasks, to_schedule
 from scaleplan.pipeline.outcome import (
     ExecutionRepair,
+    FailureReason,
     Mode,
     PlanOutcome,
     Proposal,
@@ -125,7 +128,9 @@ def plan_instruction(request: PlanRequest, *, model: ChatModel | None = None,
         schedule = run.stage(Stage.TRANSLATE, to_schedule, grounded.hp, checked.timed)
         steps = step_subtasks(grounded.hp, checked.timed)
         run.record(schedule=schedule, step_subtasks=steps)
-        run.keep(run.stage(Stage.TRANSLATE, _translate, job, proposal, checked, schedule, steps))
+        files, calls = run.stage(Stage.TRANSLATE, _translate, job, proposal, checked, schedule, steps)
+        run.keep(files)
+        run.record(step_calls=calls)
         if request.execute:
             with _simulator(job, simulator) as sim:
                 execution, fixes = run.stage(Stage.EXECUTE, stages.execute, job, sim, schedule)
@@ -274,9 +279,9 @@ def _decompose_by_planner(job: Job, proposal: Proposal, grounded: GroundedTask,
     with failing_as(Stage.DECOMPOSE, InputError):
         subtasks, options = decompose_offline(grounded, proposal, filtered, job.team, planner=request.planner,
                                               timeout=request.planner_timeout, solver=solver)
-    stuck = [f"{s.id} ({s.description}): {options[s.id].failure}" for s in subtasks if not options[s.id].plans]
+    stuck = [s for s in subtasks if not options[s.id].plans]
     if stuck:
-        raise StageFailed(Stage.DECOMPOSE, "no robot or pair of robots can do " + "; ".join(stuck), subtasks=subtasks)
+        raise _no_plan(job, stuck, {s.id: options[s.id].failure for s in stuck}, subtasks)
 
     def produce(subtask: Subtask, robots: tuple[str, ...], state: State) -> tuple[GroundAction, ...] | str:
         result = solver.solve(state, [hp.pddl_names[r] for r in robots], subtask.goal)
@@ -285,17 +290,51 @@ def _decompose_by_planner(job: Job, proposal: Proposal, grounded: GroundedTask,
     return Decomposition(subtasks, {s.id: options[s.id].options() for s in subtasks}, produce)
 
 
+def _no_plan(job: Job, stuck: list[Subtask], why: Mapping[str, str], subtasks: tuple[Subtask, ...]) -> StageFailed:
+    """Subtasks without a plan, said in the user's words when AI2-THOR itself or the team is the reason
+    (:mod:`scaleplan.pipeline.explain`), else with the planner's message."""
+    goal = tuple(dict.fromkeys(lit for s in stuck for lit in s.goal))
+    force = job.request.force_action
+    impossible = beyond_the_simulator(job.domain, job.scene, goal, force_action=force)
+    if impossible:
+        return StageFailed(Stage.DECOMPOSE, "; ".join(impossible), reason=FailureReason.IMPOSSIBLE_IN_SIMULATOR,
+                           subtasks=subtasks)
+    which = "; ".join(f"{s.id} ({s.description})" for s in stuck)
+    lacking = beyond_the_team(job.domain, job.scene, job.team, goal, force_action=force)
+    if lacking:
+        return StageFailed(Stage.DECOMPOSE, f"no robot or pair of robots can do {which}: {'; '.join(lacking)}",
+                           reason=FailureReason.BEYOND_THE_TEAM, subtasks=subtasks)
+    said = "; ".join(f"{s.id} ({s.description}): {why[s.id]}" for s in stuck)
+    return StageFailed(Stage.DECOMPOSE, "no robot or pair of robots can do " + said, subtasks=subtasks)
+
+
+@contextmanager
+def _impossible_first(job: Job, goal: tuple[GoalLiteral, ...]) -> Iterator[None]:
+    """A stage failure whose cause is a goal AI2-THOR cannot reach says that instead (a model's answer about an
+    impossible goal fails its checks, or its plan its validation, for reasons that hide the real one)."""
+    try:
+        yield
+    except StageFailed as failed:
+        impossible = beyond_the_simulator(job.domain, job.scene, goal, force_action=job.request.force_action)
+        if not impossible:
+            raise
+        raise StageFailed(failed.stage, "; ".join(impossible), notes=failed.notes,
+                          reason=FailureReason.IMPOSSIBLE_IN_SIMULATOR, **failed.had) from failed
+
+
 def _decompose_by_model(job: Job, proposal: Proposal, grounded: GroundedTask,
                         filtered: FilteredProblem) -> Decomposition:
     from scaleplan.pipeline import prompted
 
     model, log, instruction, hp = _model(job), job.log, job.request.instruction, grounded.hp
-    if job.request.joint_decompose_allocate:
-        made = prompted.decompose_and_allocate(model, log, instruction, proposal, filtered, hp, job.team)
-        subtasks, plans = _unless_failed(made)
-    else:
-        subtasks, unallocated = _unless_failed(prompted.decompose(model, log, instruction, proposal, filtered, hp))
-        plans = _unless_failed(prompted.allocate(model, log, subtasks, unallocated, job.team, filtered, hp))
+    with _impossible_first(job, grounded.goal):
+        if job.request.joint_decompose_allocate:
+            made = prompted.decompose_and_allocate(model, log, instruction, proposal, filtered, hp, job.team)
+            subtasks, plans = _unless_failed(made)
+        else:
+            subtasks, unallocated = _unless_failed(prompted.decompose(model, log, instruction, proposal, filtered,
+                                                                      hp))
+            plans = _unless_failed(prompted.allocate(model, log, subtasks, unallocated, job.team, filtered, hp))
     by_id = {p.subtask: p for p in plans}
     options = {s.id: (Option(by_id[s.id].robots, len(by_id[s.id].steps)),) for s in subtasks
                if s.id in by_id and by_id[s.id].robots}
@@ -359,8 +398,10 @@ def _repair(job: Job, parts: Decomposition, timed: tuple[TimedAction, ...], grou
     repaired = repair(job.domain, filtered, grounded.hp, parts.subtasks, timed, planner=request.planner,
                       timeout=request.planner_timeout, max_repairs=request.max_repairs)
     if not repaired.validation.valid:
-        raise StageFailed(Stage.VALIDATE, f"the plan is still invalid after repair: {repaired.validation.message}",
-                          timed_plan=repaired.timed, validation=repaired.validation, repairs=repaired.repairs)
+        with _impossible_first(job, grounded.goal):
+            raise StageFailed(Stage.VALIDATE, "the plan is still invalid after repair: "
+                              f"{repaired.validation.message}", timed_plan=repaired.timed,
+                              validation=repaired.validation, repairs=repaired.repairs)
     return Checked(repaired.timed, repaired.validation, repaired.repairs)
 
 
@@ -388,9 +429,9 @@ def _tidy(job: Job, run: _Run, checked: Checked, grounded: GroundedTask, filtere
 
 
 def _translate(job: Job, proposal: Proposal, checked: Checked, schedule: Schedule,
-               steps: tuple[tuple[int, str, str], ...]) -> Artefacts:
-    """plan.json and plan.py; the translator re-checks skills and robots, so a schedule that slipped past
-    them is a recorded failure."""
+               steps: tuple[tuple[int, str, str], ...]) -> tuple[Artefacts, tuple[tuple[int, str, str], ...]]:
+    """plan.json and plan.py, and each step as plan.json says it (pieces named as pieces); the translator
+    re-checks skills and robots, so a schedule that slipped past them is a recorded failure."""
     request = job.request
     about = translate.plan_context(
         instruction=request.instruction, scene_spec=request.scene if isinstance(request.scene, str) else job.scene.name,
@@ -400,7 +441,8 @@ def _translate(job: Job, proposal: Proposal, checked: Checked, schedule: Schedul
     with failing_as(Stage.TRANSLATE, InputError):
         document, script = translate.translate(schedule, job.team, job.scene, force_action=request.force_action,
                                                about=about)
-    return {"plan.json": json.dumps(document, indent=2, sort_keys=True) + "\n", "plan.py": script}
+    calls = tuple((int(s["time"]), str(s["robot"]), str(s["call"])) for s in document["steps"] if "call" in s)
+    return {"plan.json": json.dumps(document, indent=2, sort_keys=True) + "\n", "plan.py": script}, calls
 
 
 def _execute_as_written(job: Job, sim: Simulator, schedule: Schedule) -> Executed:
