@@ -155,3 +155,27 @@ def test_a_cracked_egg_is_picked_up_as_its_piece() -> None:
     assert outcome.score is not None and outcome.score.complete
     calls = [s["call"] for s in json.loads(artefacts["plan.json"])["steps"]]
     assert "PickupObject(EggCracked_0)" in calls and "PutObject(EggCracked_0, Pan)" in calls
+
+
+@pytest.mark.parametrize(("text", "reason"), [
+    ("Wake me up at 7", "keep time"),
+    ("Could you charge my phone?", "charging"),
+    ("Hoover the rug, please", "floors"),
+])
+def test_a_request_ai2thor_cannot_express_is_said_so_not_left_as_not_understood(text: str, reason: str) -> None:
+    outcome = plan_instruction(PlanRequest(text, scene="living_room"))[0]
+    assert outcome.failure is not None and outcome.failure.reason is FailureReason.IMPOSSIBLE_IN_SIMULATOR
+    assert "not something these robots can do in AI2-THOR" in outcome.failure.message
+    assert reason in outcome.failure.message
+    assert outcome.proposal is not None and not outcome.proposal.ungrounded
+
+
+def test_beside_a_real_request_it_makes_the_outcome_partial_in_the_users_words() -> None:
+    outcome = plan_instruction(PlanRequest("Turn off the TV and then set an alarm for six", scene="living_room",
+                                           execute=True))[0]
+    assert outcome.ok and outcome.partial
+    assert outcome.proposal is not None and [str(g) for g in outcome.proposal.goals] == ["Television is OFF"]
+    data = outcome_json(outcome)
+    assert data["understanding"] == "partial" and data["not_understood"] == []
+    assert data["beyond_the_simulator"] and data["beyond_the_simulator"][0].startswith("'set an alarm for six'")
+    assert "cannot be done in AI2-THOR" in _printed(outcome)

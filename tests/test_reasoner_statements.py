@@ -188,3 +188,14 @@ def test_size_words_tell_the_lights_apart() -> None:
     assert goals("Turn off the big light and switch on the little lamp.", scene) == [
         "LightSwitch is OFF", "DeskLamp is ON"]
     assert goals("Switch on the standard lamp", scene) == ["FloorLamp is ON"]
+
+
+def test_the_beyond_the_simulator_file_is_checked() -> None:
+    from scaleplan.reasoner.beyond import load_beyond
+    from scaleplan.reasoner.lexicon import VocabularyError
+
+    with pytest.raises(VocabularyError, match="entries"):
+        load_beyond("entries: []")
+    with pytest.raises(VocabularyError, match="why"):
+        load_beyond("entries:\n  - phrases: [wake me]\n")
+    assert load_beyond("entries:\n  - {phrases: [wake me], why: no clock}\n")[0].why == "no clock"

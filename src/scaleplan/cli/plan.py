@@ -9,7 +9,8 @@ Robots: SMART-LLM ids ("1,2,3", needs --data-dir) or a YAML/JSON robots file; de
 Scenes: kitchen, living_room, bedroom, bathroom (built in), FloorPlanN (needs --data-dir), or a JSON file.
 Exit codes: 0 planned (and executed, if asked, with every goal met); 2 bad input; 3 no plan found;
 4 execution failed or goals unmet; 5 model backend unusable (unreachable, timing out, key missing);
-6 part of the instruction was not understood (the rest was planned; --allow-partial makes this 0).
+6 part of the instruction was not understood or cannot be done in AI2-THOR (the rest was planned;
+  --allow-partial makes this 0).
 A model answer that is still wrong after its repair round is a failed stage: exit 3.
 """
 

@@ -62,11 +62,13 @@ class Proposal:
     """What a person would ask where the reading had to choose between meanings."""
     confidence: float | None = None
     """The offline reader's confidence in [0, 1] (None when a model proposed)."""
+    beyond_the_simulator: tuple[str, ...] = ()
+    """Parts that ask what AI2-THOR cannot express ("wake me at 7"), each with the reason."""
 
     @property
     def partial(self) -> bool:
-        """Part of the instruction was not understood: planning covers only the rest."""
-        return bool(self.ungrounded)
+        """Part of the instruction was not understood or cannot be done in AI2-THOR: planning covers the rest."""
+        return bool(self.ungrounded or self.beyond_the_simulator)
 
     def __post_init__(self) -> None:
         if self.after and len(self.after) != len(self.terminal_actions):

@@ -39,6 +39,7 @@ def propose_offline(instruction: str, scene: Scene) -> Proposal:
         notes=reading.notes,
         questions=reading.questions,
         confidence=reading.confidence,
+        beyond_the_simulator=reading.beyond_the_simulator,
     )
 
 

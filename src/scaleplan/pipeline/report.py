@@ -34,6 +34,7 @@ def outcome_json(outcome: PlanOutcome) -> dict[str, Any]:
         "goals": [str(g) for g in proposal.goals] if proposal else [],
         "terminal_actions": [str(a) for a in proposal.terminal_actions] if proposal else [],
         "not_understood": list(proposal.ungrounded) if proposal else [],
+        "beyond_the_simulator": list(proposal.beyond_the_simulator) if proposal else [],
         "understanding": "partial" if proposal is not None and proposal.partial else "full",
         "questions": list(proposal.questions) if proposal else [],
         "confidence": proposal.confidence if proposal else None,
@@ -92,6 +93,8 @@ def render_outcome(console: Console, outcome: PlanOutcome) -> None:
         if proposal.ungrounded:
             console.print(f"[yellow]not understood: {m(', '.join(proposal.ungrounded))} - only the rest is planned"
                           "[/yellow]")
+        for part in proposal.beyond_the_simulator:
+            console.print(f"[yellow]{m(part)}[/yellow]")
         for question in proposal.questions:
             console.print(f"[yellow]question: {m(question)}[/yellow]")
     for note in outcome.notes:
@@ -147,7 +150,8 @@ def render_outcome(console: Console, outcome: PlanOutcome) -> None:
         score = outcome.score
         verdict = "[green]all goals met[/green]" if score.complete else "[red]goals unmet[/red]"
         if score.complete and proposal is not None and proposal.partial:
-            verdict = "[yellow]the understood goals are met, but part of the instruction was not understood[/yellow]"
+            why = "was not understood" if proposal.ungrounded else "cannot be done in AI2-THOR"
+            verdict = f"[yellow]the understood goals are met, but part of the instruction {why}[/yellow]"
         unmet = f"; unmet: {m('; '.join(str(g) for g in score.unmet), LONG)}" if score.unmet else ""
         console.print(f"{verdict}: GCR {score.gcr:.2f}{unmet}")
     if outcome.failure is not None:

@@ -230,6 +230,9 @@ def _propose_by_model(job: Job) -> Proposal:
 
 def _require_goals(proposal: Proposal) -> None:
     if not proposal.terminal_actions and not proposal.goals:
+        if proposal.beyond_the_simulator and not proposal.ungrounded:
+            raise StageFailed(Stage.PROPOSE, "; ".join(proposal.beyond_the_simulator),
+                              reason=FailureReason.IMPOSSIBLE_IN_SIMULATOR)
         unknown = f" (not understood: {', '.join(proposal.ungrounded)})" if proposal.ungrounded else ""
         raise StageFailed(Stage.PROPOSE, f"no goal could be read from the instruction{unknown}")
 

@@ -19,6 +19,7 @@ from dataclasses import replace
 
 from scaleplan.reasoner import conventions as conv
 from scaleplan.reasoner.areas import objects_on, relocations
+from scaleplan.reasoner.beyond import beyond_the_simulator
 from scaleplan.reasoner.categories import known_type
 from scaleplan.reasoner.clauses import Link, RawClause, split_clauses, tokenize, verb_lemma
 from scaleplan.reasoner.commonsense import read_needs
@@ -133,6 +134,7 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
     readings = _left_out(raw, readings, reader, notes)
     readings = [_set_up(r, c.tokens, present, notes) for r, c in zip(readings, raw, strict=True)]
     readings = _with_needs(text, readings, [c.source for c in raw], lost_by_clause, scene_types, present, notes)
+    impossible = _beyond_the_simulator(raw, readings, lost_by_clause)
     ungrounded = [w for lost in lost_by_clause for w in lost]
     readings = [_with_clearing(r, i, context, scene_types) for i, r in enumerate(readings)]
     readings = _placed_once(readings, context)
@@ -151,7 +153,25 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
     not_understood, remarks = tuple(_unique_str(ungrounded)), tuple(_unique_str(notes))
     return Interpretation(text, goals, actions, order, tuple(readings), not_understood, remarks,
                           questions=_questions(tokens, types, goals),
-                          confidence=_confidence(goals, not_understood, remarks))
+                          confidence=_confidence(goals, not_understood + impossible, remarks),
+                          beyond_the_simulator=impossible)
+
+
+def _beyond_the_simulator(raw: Sequence[RawClause], readings: Sequence[ClauseReading],
+                          lost: list[list[str]]) -> tuple[str, ...]:
+    """Clauses that asked for nothing groundable and ask what AI2-THOR cannot express ("wake me at 7"):
+    said as such, with the reason, and no longer counted as not understood."""
+    found: list[str] = []
+    for i, (clause, reading) in enumerate(zip(raw, readings, strict=True)):
+        if reading.goals or reading.actions or not lost[i]:
+            continue
+        words = (clause.source or reading.text).strip(" ,.;:!?")
+        why = beyond_the_simulator(words)
+        if why is not None:
+            said = re.sub(r"^(?:(?:and|then|also|but)\s+)+", "", words, flags=re.IGNORECASE)
+            found.append(f"'{said}': {why}")
+            lost[i] = []
+    return tuple(found)
 
 
 def _confidence(goals: Sequence[GoalEntry], lost: Sequence[str], notes: Sequence[str]) -> float:

@@ -44,11 +44,13 @@ class Interpretation:
     """What a person would ask where the reader had to choose ("Which lamp: the desk lamp or the floor lamp?")."""
     confidence: float = 1.0
     """How sure the reading is, in [0, 1]: lower for each part not understood and each guess by similarity."""
+    beyond_the_simulator: tuple[str, ...] = ()
+    """Parts that ask what AI2-THOR cannot express ("wake me at 7"), each with the reason."""
 
     @property
     def partial(self) -> bool:
-        """Whether part of the instruction was not understood (``ungrounded`` is not empty)."""
-        return bool(self.ungrounded)
+        """Whether part of the instruction was not understood or cannot be done in AI2-THOR."""
+        return bool(self.ungrounded or self.beyond_the_simulator)
 
     @property
     def grounded(self) -> bool:
