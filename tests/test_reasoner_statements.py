@@ -199,3 +199,23 @@ def test_the_beyond_the_simulator_file_is_checked() -> None:
     with pytest.raises(VocabularyError, match="why"):
         load_beyond("entries:\n  - phrases: [wake me]\n")
     assert load_beyond("entries:\n  - {phrases: [wake me], why: no clock}\n")[0].why == "no clock"
+
+
+def test_a_gapped_place_after_a_thing_that_goes_somewhere() -> None:
+    assert goals("The mug goes in the sink and the egg in the fridge.", kitchen()) == [
+        "SinkBasin contains Mug", "Fridge contains Egg"]
+
+
+@pytest.mark.parametrize("text", ["Put the egg in the fridge and shut the door.",
+                                  "Put the egg in the fridge with the door closed."])
+def test_the_door_shut_after_a_placement_is_the_receptacles(text: str) -> None:
+    assert goals(text, kitchen()) == ["Fridge is CLOSED contains Egg"]
+
+
+def test_shutting_a_thing_on_a_surface_leaves_it_there() -> None:
+    assert goals("First shut the laptop on the sofa, then close the box.", living_room()) == [
+        "Laptop is CLOSED", "Box is CLOSED"]
+
+
+def test_a_swill_is_a_rinse() -> None:
+    assert goals("Give the mug a quick swill.", kitchen()) == ["Mug is CLEANED"]

@@ -487,7 +487,9 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
                     locatives.append(_locative(head, place, stop=predicate.i if owns_request else None))
         elif token.dep_ == "prep" and _is_goal_prep(token) and token not in goal_pps and \
                 head.dep_ != "pobj" and any(c.dep_ == "pobj" for c in token.children) and \
-                not (head.dep_ == "conj" and _placing(lemma)):  # "... and the watch in the box": a gapped place
+                not (head.dep_ == "conj" and (_placing(lemma) or lemma in vocab.subject_placing)):
+            # ("... and the watch in the box", "the soap goes on the counter and the spray in a cabinet": a gapped
+            # place, not where the thing is)
             drop.update(t.i for t in token.subtree)
             locatives.append(_locative(head, token))
     if len(goal_pps) >= 2 and _placing(lemma) and goal_pps[0].lower_ not in ("next", "beside", "near", "by",
@@ -503,8 +505,9 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
     cracked_into = lemma == "crack" and any(g.lower_ in ("into", "in") and g.head.i == predicate.i for g in goal_pps)
     # "smash the vase on the shelf", "slice the bread on the board": a verb that puts nothing anywhere; its place
     # is where the thing is
-    if VERBS.get(lemma) in _NO_PLACE and not _phrasal(predicate, lemma) and lemma not in vocab.placing_and_closing \
-            and not cracked_into:
+    # ("lock the phone in the safe" puts it there; "shut the laptop on the dresser" does not)
+    shut_inside = lemma in vocab.placing_and_closing and any(g.lower_ in ("in", "into", "inside") for g in goal_pps)
+    if VERBS.get(lemma) in _NO_PLACE and not _phrasal(predicate, lemma) and not shut_inside and not cracked_into:
         theme = next((c for c in predicate.children if c.dep_ in ("dobj", "nsubjpass")), None)
         for place in [g for g in goal_pps if g.head.i == predicate.i and g.lower_ in ("on", "in", "by", "near",
                                                                                    "beside", "next", "under")]:

@@ -39,6 +39,7 @@ from scaleplan.reasoner.frames import vocabulary as frame_words
 from scaleplan.reasoner.goal_actions import actions_for_goals, present_types
 from scaleplan.reasoner.lexicon import (
     DESTINATION_WORDS,
+    FILLERS,
     INTERJECTIONS,
     NEAR_WORDS,
     PHRASAL,
@@ -132,6 +133,7 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
         readings.append(reading)
         lost_by_clause.append(lost)
     readings = _left_out(raw, readings, reader, notes)
+    readings = _door_of_the_place(raw, readings, lost_by_clause, scene_types, present, notes)
     readings = [_set_up(r, c.tokens, present, notes) for r, c in zip(readings, raw, strict=True)]
     readings = _with_needs(text, readings, [c.source for c in raw], lost_by_clause, scene_types, present, notes)
     impossible = _beyond_the_simulator(raw, readings, lost_by_clause)
@@ -155,6 +157,46 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
                           questions=_questions(tokens, types, goals),
                           confidence=_confidence(goals, not_understood + impossible, remarks),
                           beyond_the_simulator=impossible)
+
+
+_DOORS = frozenset({"door", "doors", "lid", "it"})
+_SHUTTING = {Intent.CLOSE.value: GoalState.CLOSED, Intent.OPEN.value: GoalState.OPENED}
+
+
+def _door_of_the_place(raw: Sequence[RawClause], readings: list[ClauseReading], lost: list[list[str]],
+                       scene_types: Sequence[str] | Scene, present: frozenset[str],
+                       notes: list[str]) -> list[ClauseReading]:
+    """"Put the spray in a cabinet and shut the door", "... in a cabinet with the door closed": the door (or lid)
+    shut or opened right after a placement is that receptacle's, when it has one."""
+    out = list(readings)
+    for i in range(1, len(out)):
+        state = _SHUTTING.get(out[i].intent or "")
+        if out[i].intent is None:  # "... with the door closed": no verb, a state
+            said = {STATE_WORDS.get(w) for w in raw[i].tokens}
+            state = GoalState.CLOSED if "CLOSED" in said else GoalState.OPENED if "OPENED" in said else None
+        words = [w for w in raw[i].tokens if w not in FILLERS and w not in _SHUT_VERBS]
+        if state is None or (words and not set(words) <= _DOORS):
+            continue
+        if out[i].goals and not words:
+            continue
+        places = [g.name for g in out[i - 1].goals if g.contains and _openable(g.name, scene_types)]
+        if not places:
+            continue
+        goal = GoalEntry(places[-1], (), state)
+        notes.append(f"'{' '.join(raw[i].tokens)}' after a placement read as the {places[-1]}'s door: {goal}")
+        out[i] = replace(out[i], goals=(goal,), actions=actions_for_goals((goal,), present))
+        lost[i] = []
+    return out
+
+
+_SHUT_VERBS = frozenset({"close", "shut", "open", "closed", "opened"})
+
+
+def _openable(type_name: str, scene_types: Sequence[str] | Scene) -> bool:
+    if isinstance(scene_types, Scene):
+        return any(o.openable for o in scene_types.objects if o.object_type == type_name)
+    info = knowledge.object_type(type_name) if knowledge.canonical_type(type_name) else None
+    return info is not None and info.openable
 
 
 def _beyond_the_simulator(raw: Sequence[RawClause], readings: Sequence[ClauseReading],

@@ -58,7 +58,7 @@ school supply:
   names: [school supply, school supplies, stationery, office supply, office supplies]
   members: [Pen, Pencil, Book]
 writing instrument:
-  names: [writing instrument, writing utensil]
+  names: [writing instrument, writing utensil, writing thing, something to write with, pen or pencil]
   members: [Pen, Pencil]
 reading material:
   names: [reading material]

@@ -17,6 +17,8 @@ action_nouns:
   go: clean  # "have a go at the mug": the work it needs, for a dish or a surface
   wash: wash
   rinse: rinse
+  swill: rinse
+  sluice: rinse
   clean: clean
   wipe: wipe
   wipedown: wipe

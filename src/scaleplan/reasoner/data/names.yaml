@@ -146,6 +146,8 @@ synonyms:
   tissue roll: [ToiletPaper]
   toilet paper holder: [ToiletPaperHanger]
   toilet roll holder: [ToiletPaperHanger]
+  loo roll holder: [ToiletPaperHanger]
+  cistern: [Toilet]
   tissue: [TissueBox]
   tissues: [TissueBox]
   kleenex: [TissueBox]

@@ -16,7 +16,8 @@ verbs:
   toast: [toast, toasts, toasting]
   cook: [cook, cooks, cooking, fry, fries, frying, boil, boils, boiling, bake, roast, grill]
   slice: [slice, slices, slicing, cut, cuts, cutting, chop, chops, chopping, dice, dices, dicing, halve, carve, mince]
-  wash: [wash, washes, washing, rinse, rinses, clean, cleans, cleaning, scrub, scrubs, wipe, wipes, cleanse]
+  wash: [wash, washes, washing, rinse, rinses, clean, cleans, cleaning, scrub, scrubs, wipe, wipes, cleanse, swill,
+         swills, sluice]
   trash: [trash, discard, dispose, bin, toss, tosses, scrap, junk]
   open: [open, opens, opening, unlock, uncover]
   close: [close, closes, closing, shut, shuts, lock]
@@ -142,7 +143,7 @@ fillers: [the, a, an, please, kindly, can, could, would, you, robot, robots, i, 
           lol, haha, listen, honestly, basically, literally, ca, wo, he, she, him, her, his, hers, mate]
 
 # Words that open a request without being part of it ("yo, can you ...", "oh, and put ...").
-interjections: [yo, hey, hi, hello, hiya, oi, um, erm, uh, ah, oh, aw, ok, okay, right, so, well, alright]
+interjections: [ty, thx, tysm, ta, yo, hey, hi, hello, hiya, oi, um, erm, uh, ah, oh, aw, ok, okay, right, so, well, alright]
 # Adjectives that do not change the object type.
 adjectives: [red, green, yellow, blue, white, black, brown, orange, purple, pink, grey, gray, silver, golden, big,
              small, large, little, tiny, huge, new, old, dirty, clean, fresh, ripe, raw, whole, entire, nearby, nearest,
