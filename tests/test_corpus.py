@@ -13,7 +13,7 @@ from scaleplan.bench.datasets import load_tasks
 
 CORPUS = Path(__file__).resolve().parents[1] / "corpus"
 SETS = (("household-dev.jsonl", "household-test.jsonl"), ("household2-dev.jsonl", "household2-test.jsonl"),
-        ("household3-dev.jsonl", "household3-test.jsonl"))
+        ("household3-dev.jsonl", "household3-test.jsonl"), ("household4-dev.jsonl", "household4-test.jsonl"))
 FILES = [name for pair in SETS for name in pair]
 
 

@@ -219,3 +219,10 @@ def test_shutting_a_thing_on_a_surface_leaves_it_there() -> None:
 
 def test_a_swill_is_a_rinse() -> None:
     assert goals("Give the mug a quick swill.", kitchen()) == ["Mug is CLEANED"]
+
+
+def test_a_thing_is_never_asked_to_end_both_hot_and_cold() -> None:
+    from scaleplan.world.library import load_scene
+
+    read = goals("Make the mug cold in the fridge, then warm it up in the microwave.", load_scene("kitchen"))
+    assert "Mug is HOT" in read and "Mug is COLD" not in read

@@ -42,6 +42,7 @@ from scaleplan.reasoner.lexicon import (
     FILLERS,
     INTERJECTIONS,
     NEAR_WORDS,
+    OPPOSITE_STATES,
     PHRASAL,
     PHRASAL_ONLY,
     SOURCE_WORDS,
@@ -322,15 +323,13 @@ def _with_needs(text: str, readings: list[ClauseReading], sources: Sequence[str]
 
 #: A situation said beside explicit requests adds goals only when its reading is this sure.
 _SITUATION_BESIDE_REQUESTS = 0.9
-_OPPOSITES = {GoalState.ON: GoalState.OFF, GoalState.OFF: GoalState.ON, GoalState.OPENED: GoalState.CLOSED,
-              GoalState.CLOSED: GoalState.OPENED}
 
 
 def _last_state_wins(goals: Sequence[GoalEntry], notes: list[str]) -> tuple[GoalEntry, ...]:
     """"Open the safe, put the phone in it, then close it": only the last state asked of a thing is a goal."""
     out: list[GoalEntry] = []
     for goal in goals:
-        opposite = _OPPOSITES.get(goal.state) if goal.state is not None else None
+        opposite = OPPOSITE_STATES.get(goal.state) if goal.state is not None else None
         earlier = [g for g in out if opposite is not None and g.name == goal.name and g.state == opposite]
         for g in earlier:
             notes.append(f"'{g}' is a step: a later request leaves it {goal.state.value if goal.state else ''}")
@@ -425,7 +424,7 @@ def _closed_with_contents(goals: Sequence[GoalEntry]) -> tuple[GoalEntry, ...]:
 
 def _contradicts(goal: GoalEntry, asked: Sequence[GoalEntry]) -> bool:
     """A goal from household knowledge never overrides what the instruction asks ("... but not the lamp")."""
-    opposite = _OPPOSITES.get(goal.state) if goal.state is not None else None
+    opposite = OPPOSITE_STATES.get(goal.state) if goal.state is not None else None
     return opposite is not None and any(a.name == goal.name and a.state == opposite for a in asked)
 
 
