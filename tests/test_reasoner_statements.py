@@ -226,3 +226,14 @@ def test_a_thing_is_never_asked_to_end_both_hot_and_cold() -> None:
 
     read = goals("Make the mug cold in the fridge, then warm it up in the microwave.", load_scene("kitchen"))
     assert "Mug is HOT" in read and "Mug is COLD" not in read
+
+
+@pytest.mark.parametrize("text", ["Get the coffee machine going.", "The mug is in the coffee machine, get the thing going!"])
+def test_a_device_got_going_is_switched_on(text: str) -> None:
+    from scaleplan.world.library import load_scene
+
+    assert "CoffeeMachine is ON" in goals(text, load_scene("kitchen"))
+
+
+def test_text_speak_and_chilly() -> None:
+    assert goals("keep the egg nice n chilly in the fridge tmrw", kitchen()) == ["Fridge contains Egg", "Egg is COLD"]

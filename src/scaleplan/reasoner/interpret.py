@@ -71,7 +71,7 @@ _NEAR_PHRASES = frozenset({"in front of", "to the left of", "to the right of", "
                            "left of", "right of", "behind", "close to", "next to"})
 _PARALLEL_MARKS = frozenset({"parallelly", "parallel", "simultaneously", "concurrently", "meanwhile", "while",
                              "whilst", "meantime"})
-_COLD_WORDS = frozenset({"cold", "chilled", "cool", "frozen", "colder"})
+_COLD_WORDS = frozenset({w for w, state in STATE_WORDS.items() if state == "COLD"} | {"colder"})
 _INSTRUMENT = frozenset({"with", "using", "via", "by"})
 _SUBJECT_SKIP = frozenset({"please", "also", "now", "kindly", "go", "just", "you", "can", "could", "would",
                            "robot", "robots", "should", "must", "will", "i", "want", "need", "lets", "let", "us",

@@ -18,6 +18,7 @@ action_nouns:
   wash: wash
   rinse: rinse
   swill: rinse
+  boot: start
   sluice: rinse
   clean: clean
   wipe: wipe
@@ -138,6 +139,11 @@ informal:
   lappy: laptop
   fridgey: fridge
   tho: though
+  w: with
+  tmrw: tomorrow
+  tmr: tomorrow
+  nite: night
+  tonite: tonight
   b4: before
   2nite: tonight
   rn: now

@@ -50,7 +50,7 @@ phrasal_verbs:
   break: [break open]
   drop: [put down, set down]
   close: [close up]
-  open: [open up]
+  open: [open up, pull back, draw back]
   empty: [tidy up, clear off, clear out, clear up]
 
 # Verbs that are only ever hosts of a particle (never a verb on their own).
@@ -73,7 +73,7 @@ state_words:
   "SLICED": [sliced, cut, chopped, diced]
   "COOKED": [cooked, fried, boiled, toasted]
   "HOT": [hot, warm, heated, boiling]
-  "COLD": [cold, chilled, cool, frozen]
+  "COLD": [cold, chilled, cool, frozen, chilly, icy]
   "BROKEN": [broken, smashed]
   "FILLED": [filled, full]
   "EMPTY": [empty, emptied, bare, cleared]
@@ -122,7 +122,7 @@ near_words: [next, beside, near, by, besides, alongside, close]
 liquids: [coffee, tea, milk, juice, soup, water, liquid]
 
 # Words that refer back to the last object(s).
-pronouns: [it, them, they, this, that, these, those, its, one, ones]
+pronouns: [it, them, they, this, that, these, those, its, one, ones, thing]
 
 # Clause-leading words saying the clause must follow the previous one.
 sequential_words: [then, after, afterwards, afterward, next, finally, lastly, later, subsequently, once, before, first,
