@@ -228,7 +228,8 @@ def test_a_thing_is_never_asked_to_end_both_hot_and_cold() -> None:
     assert "Mug is HOT" in read and "Mug is COLD" not in read
 
 
-@pytest.mark.parametrize("text", ["Get the coffee machine going.", "The mug is in the coffee machine, get the thing going!"])
+@pytest.mark.parametrize("text", ["Get the coffee machine going.",
+                                  "The mug is in the coffee machine, get the thing going!"])
 def test_a_device_got_going_is_switched_on(text: str) -> None:
     from scaleplan.world.library import load_scene
 
