@@ -238,3 +238,14 @@ def test_a_device_got_going_is_switched_on(text: str) -> None:
 
 def test_text_speak_and_chilly() -> None:
     assert goals("keep the egg nice n chilly in the fridge tmrw", kitchen()) == ["Fridge contains Egg", "Egg is COLD"]
+
+
+def test_a_thing_said_to_be_away_from_where_the_speaker_sits_is_brought_there() -> None:
+    scene = Scene("test-seats", "living_room", (
+        SceneObject("Sofa|1", "Sofa", flags=R),
+        SceneObject("ArmChair|1", "ArmChair", flags=R),
+        SceneObject("RemoteControl|1", "RemoteControl", flags=P, parent="ArmChair|1"),
+    ))
+    assert goals("I'm already on the couch and the remote is way over on the armchair.", scene) == [
+        "Sofa contains RemoteControl"]
+    assert goals("The remote is on the armchair.", scene) == []  # where it is, and nobody said where they are

@@ -291,11 +291,9 @@ def read_frames(text: str, similar_verb: Callable[[str], str | None] | None = No
                 continue
             if words:
                 root = next((t for t in sentence if t.dep_ == "ROOT"), None)
-                subject = next((c for c in root.children if c.dep_ == "nsubj"), None) if root is not None else None
-                said = root is not None and _lemma(root) == "be" and not any(
-                    c.tag_ == "MD" or c.dep_ == "neg" for c in root.children) and \
-                    _describes(root, subject, False) is not None and subject is not None and \
-                    subject.lower_ not in _SPEAKERS and subject.pos_ in ("NOUN", "PROPN", "PRON")
+                # "the remote's over on the armchair", "I'm on the couch and the remote's on the armchair"
+                copulas = [root, *(c for c in root.children if c.dep_ == "conj")] if root is not None else []
+                said = any(_says_how_things_are(c) for c in copulas)
                 frames.append(Frame(words, Link.START if not frames else Link.UNORDERED, described=said,
                                     source="".join(t.text_with_ws for t in sentence).strip()))
             continue
@@ -317,6 +315,14 @@ def read_frames(text: str, similar_verb: Callable[[str], str | None] | None = No
             if frame.then:
                 frames.append(Frame(frame.then, Link.SEQUENTIAL, source=frame.source))
     return frames
+
+
+def _says_how_things_are(copula: Any) -> bool:
+    """A clause of 'be' with a thing as its subject and no modal or negation: how things are."""
+    subject = next((c for c in copula.children if c.dep_ == "nsubj"), None)
+    return _lemma(copula) == "be" and not any(c.tag_ == "MD" or c.dep_ == "neg" for c in copula.children) and \
+        _describes(copula, subject, False) is not None and subject is not None and \
+        subject.lower_ not in _SPEAKERS and subject.pos_ in ("NOUN", "PROPN", "PRON")
 
 
 #: "... would be better/safer/a good home": a place said to suit a thing better.

@@ -125,9 +125,13 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
     context = Discourse(parents=_parents(scene_types), scene=scene_types if isinstance(scene_types, Scene) else None)
     readings: list[ClauseReading] = []
     lost_by_clause: list[list[str]] = []
+    where_things_are: list[GoalEntry] = []  # places statements said things are at ("the remote's on the chair")
     for raw_clause in raw:
         reading, lost, said = _read_clause(raw_clause, len(readings), reader, present, context)
+        stated = reading.goals
         reading, lost = _as_said(raw_clause, reading, lost, said, scene_types, present)
+        if raw_clause.described:
+            where_things_are += [g for g in stated if g.contains and g.state is None and g not in reading.goals]
         if isinstance(scene_types, Scene):
             reading = _only_from_there(reading, raw_clause, reader, scene_types, present, said)
         notes += said
@@ -135,6 +139,7 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
         lost_by_clause.append(lost)
     readings = _left_out(raw, readings, reader, notes)
     readings = _door_of_the_place(raw, readings, lost_by_clause, scene_types, present, notes)
+    readings = _brought_to_the_speaker(raw, readings, where_things_are, reader, present, notes)
     readings = [_set_up(r, c.tokens, present, notes) for r, c in zip(readings, raw, strict=True)]
     readings = _with_needs(text, readings, [c.source for c in raw], lost_by_clause, scene_types, present, notes)
     impossible = _beyond_the_simulator(raw, readings, lost_by_clause)
@@ -158,6 +163,52 @@ def interpret(instruction: str, scene_types: Sequence[str] | Scene, *,
                           questions=_questions(tokens, types, goals),
                           confidence=_confidence(goals, not_understood + impossible, remarks),
                           beyond_the_simulator=impossible)
+
+
+#: Where a person sits or lies, said as where they are ("I'm on the sofa").
+_SEATS = ("Sofa", "ArmChair", "Bed", "Chair", "Desk", "DiningTable", "CoffeeTable")
+_AT_WORDS = frozenset({"on", "in", "at"})
+
+
+def _brought_to_the_speaker(raw: Sequence[RawClause], readings: list[ClauseReading], elsewhere: Sequence[GoalEntry],
+                            reader: ObjectReader, present: frozenset[str], notes: list[str]) -> list[ClauseReading]:
+    """"I'm on the couch and the remote's way over on the armchair": a person who says where they are and
+    where a thing is, away from them, wants it brought to them (unless something else is asked of it)."""
+    if not elsewhere:
+        return readings
+    seat = next((s for c in raw for s in [_speaker_seat(c.tokens, reader)] if s is not None), None)
+    if seat is None:
+        return readings
+    asked = {t for r in readings for g in r.goals for t in (g.name, *g.contains)}
+    goals = tuple(GoalEntry(seat, (t,)) for g in elsewhere if g.name != seat for t in g.contains
+                  if t not in asked and knowledge.can_place(t, seat, force=False))
+    if not goals:
+        return readings
+    notes += [f"the speaker is at the {seat} and the {g.contains[0]} elsewhere: read as {g} wanted" for g in goals]
+    out = list(readings)
+    first = next(i for i, c in enumerate(raw) if c.described)
+    out[first] = replace(out[first], goals=out[first].goals + goals,
+                         actions=out[first].actions + actions_for_goals(goals, present))
+    return out
+
+
+def _speaker_seat(tokens: Sequence[str], reader: ObjectReader) -> str | None:
+    """The seat in "I'm (sitting, already) on the sofa", if the clause says one."""
+    for at, word in enumerate(tokens):
+        if word != "i":
+            continue
+        near = tokens[at + 1:at + 6]
+        if not near or near[0] not in ("m", "am", "ll", "will", "be", "sit", "lie"):
+            continue
+        where = next((k for k, w in enumerate(near) if w in _AT_WORDS), None)
+        if where is None:
+            continue
+        rest = list(tokens[at + 2 + where:at + 6 + where])
+        stop = next((k for k, w in enumerate(rest) if w in ("and", ",", "so", "but")), len(rest))
+        found = [t for g in reader.read(rest[:stop]).groups for t in g.items if t in _SEATS]
+        if found:
+            return found[0]
+    return None
 
 
 _DOORS = frozenset({"door", "doors", "lid", "it"})
