@@ -249,3 +249,15 @@ def test_a_thing_said_to_be_away_from_where_the_speaker_sits_is_brought_there() 
     assert goals("I'm already on the couch and the remote is way over on the armchair.", scene) == [
         "Sofa contains RemoteControl"]
     assert goals("The remote is on the armchair.", scene) == []  # where it is, and nobody said where they are
+
+
+def test_a_thing_said_not_to_belong_where_it_is_goes_where_it_usually_goes() -> None:
+    scene = Scene("test-knife", "kitchen", (
+        SceneObject("CounterTop|1", "CounterTop", flags=R),
+        SceneObject("Drawer|1", "Drawer", flags=R, openable=True),
+        SceneObject("Knife|1", "Knife", flags=P, parent="CounterTop|1"),
+        SceneObject("LightSwitch|1", "LightSwitch", is_toggled=True),
+    ))
+    assert goals("The knife shouldn't be on the counter.", scene) == ["Drawer contains Knife"]
+    assert goals("That knife on the counter cannot be where it is.", scene) == ["Drawer contains Knife"]
+    assert goals("The knife shouldn't be in the drawer.", scene) == []  # it is not there: nothing to change

@@ -81,6 +81,7 @@ class RawClause:
     aside: bool = False  # the speaker talking about themselves ("I've hated them for years")
     unknown_verb: str = ""  # a verb the vocabulary does not know, left out of the words
     places: tuple[str, ...] = ()  # where the things it names are ("the cutlery *in the sink*"), as words
+    denied: bool = False  # says a thing should not be as it is ("the knife shouldn't be on the counter")
 
 
 def tokenize(text: str) -> tuple[str, ...]:

@@ -21,6 +21,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import replace
 
+from scaleplan.reasoner.areas import home_for
 from scaleplan.reasoner.goal_actions import actions_for_goals
 from scaleplan.reasoner.lexicon import DIRT_WORDS, OPPOSITE_STATES
 from scaleplan.reasoner.reading import ClauseReading
@@ -53,6 +54,30 @@ def as_complaint(reading: ClauseReading, tokens: Sequence[str], scene: Scene, pr
                 notes.append(f"the {type_name} is said to be dirty: read as cleaned wanted")
     if tuple(goals) == reading.goals:
         return reading
+    return replace(reading, goals=tuple(goals), actions=actions_for_goals(goals, present))
+
+
+def as_denial(reading: ClauseReading, tokens: Sequence[str], scene: Scene, present: frozenset[str],
+              notes: list[str]) -> ClauseReading:
+    """"The knife shouldn't be on the counter", "the lamp can't stay on": what is said not to be so, where it
+    is so, is changed - a thing goes to where it usually belongs, a state is turned round; otherwise nothing
+    is asked."""
+    goals: list[GoalEntry] = []
+    for goal in reading.goals:
+        if not holds_at_start(goal, scene):
+            notes.append(f"'{' '.join(tokens)}': {goal} does not hold, so nothing to change")
+            continue
+        if goal.contains:
+            for item in goal.contains:
+                home = home_for(item, goal.name, present)
+                if home is not None:
+                    goals.append(GoalEntry(home, (item,)))
+                    notes.append(f"the {item} is said not to belong on the {goal.name}: read as {home}, where it "
+                                 "usually goes")
+        elif goal.state is not None and goal.state in OPPOSITE_STATES:
+            goals.append(GoalEntry(goal.name, (), OPPOSITE_STATES[goal.state]))
+            notes.append(f"the {goal.name} is said not to be {goal.state.value}: read as "
+                         f"{OPPOSITE_STATES[goal.state].value} wanted")
     return replace(reading, goals=tuple(goals), actions=actions_for_goals(goals, present))
 
 

@@ -115,6 +115,7 @@ class Frame:
     then: tuple[str, ...] = ()  # a request the verb brings with it ("lock it away in the safe": close the safe)
     aside: bool = False  # the speaker talking about themselves ("I've hated them for years"), no request
     unknown_verb: str = ""  # the request's verb when the vocabulary does not know it (left out of ``tokens``)
+    denied: bool = False  # a thing should not be as it is ("the knife shouldn't be on the counter")
 
 
 def known_verb(word: str) -> bool:
@@ -294,8 +295,9 @@ def read_frames(text: str, similar_verb: Callable[[str], str | None] | None = No
                 # "the remote's over on the armchair", "I'm on the couch and the remote's on the armchair"
                 copulas = [root, *(c for c in root.children if c.dep_ == "conj")] if root is not None else []
                 said = any(_says_how_things_are(c) for c in copulas)
-                frames.append(Frame(words, Link.START if not frames else Link.UNORDERED, described=said,
-                                    source="".join(t.text_with_ws for t in sentence).strip()))
+                denied = not said and any(_says_how_things_are(c, negated=True) for c in copulas)
+                frames.append(Frame(words, Link.START if not frames else Link.UNORDERED, described=said or denied,
+                                    source="".join(t.text_with_ws for t in sentence).strip(), denied=denied))
             continue
         lead = _verbless_lead(sentence, predicates[0])
         if lead:  # "both loo rolls into a drawer please, and close it after": a request without a verb first
@@ -317,11 +319,14 @@ def read_frames(text: str, similar_verb: Callable[[str], str | None] | None = No
     return frames
 
 
-def _says_how_things_are(copula: Any) -> bool:
-    """A clause of 'be' with a thing as its subject and no modal or negation: how things are."""
+def _says_how_things_are(copula: Any, *, negated: bool = False) -> bool:
+    """A clause of 'be' with a thing as its subject and no modal or negation: how things are. With
+    ``negated``: one that says, with a negation, how a thing should not be ("the knife can't be there")."""
     subject = next((c for c in copula.children if c.dep_ == "nsubj"), None)
-    return _lemma(copula) == "be" and not any(c.tag_ == "MD" or c.dep_ == "neg" for c in copula.children) and \
-        _describes(copula, subject, False) is not None and subject is not None and \
+    denial = any(c.dep_ == "neg" for c in copula.children)
+    if _lemma(copula) != "be" or denial != negated or (not negated and any(c.tag_ == "MD" for c in copula.children)):
+        return False
+    return _describes(copula, subject, False) is not None and subject is not None and \
         subject.lower_ not in _SPEAKERS and subject.pos_ in ("NOUN", "PROPN", "PRON")
 
 

@@ -23,7 +23,7 @@ from scaleplan.reasoner.beyond import beyond_the_simulator
 from scaleplan.reasoner.categories import known_type
 from scaleplan.reasoner.clauses import Link, RawClause, split_clauses, tokenize, verb_lemma
 from scaleplan.reasoner.commonsense import read_needs
-from scaleplan.reasoner.complaints import as_complaint, holds_at_start
+from scaleplan.reasoner.complaints import as_complaint, as_denial, holds_at_start
 from scaleplan.reasoner.discourse import (
     Discourse,
     clause_after,
@@ -323,7 +323,7 @@ def _clauses(frames: Sequence[Frame]) -> list[RawClause]:
                                  (Link.UNORDERED if link == Link.START else link),
                                  frame.parallel or piece.parallel_marked, frame.source, frame.described,
                                  frame.aside, frame.unknown_verb if k == 0 else "",
-                                 tuple(landmark for _, _, landmark in frame.locatives)))
+                                 tuple(landmark for _, _, landmark in frame.locatives), frame.denied))
     return out
 
 
@@ -395,7 +395,9 @@ def _as_said(clause: RawClause, reading: ClauseReading, lost: list[str], notes: 
     words = " ".join(clause.tokens)
     if clause.unknown_verb and not reading.goals and not reading.actions and not clause.aside:
         lost = [clause.unknown_verb, *lost]  # the verb itself was not understood
-    if clause.described and isinstance(scene_types, Scene):
+    if clause.denied and isinstance(scene_types, Scene):
+        reading = as_denial(reading, clause.tokens, scene_types, present, notes)
+    elif clause.described and isinstance(scene_types, Scene):
         reading = as_complaint(reading, clause.tokens, scene_types, present, notes)
         if lost and not reading.goals:
             notes.append(f"'{words}' read as how things are: not understood ({'; '.join(lost)}), nothing asked")
