@@ -762,7 +762,8 @@ needs:
     cues:
       strong: [leaving the house, leave the house, going out, heading out, off to work, going to work, leaving now,
                be back later, out for the day, out for the evening, leaving for, running errands, ready for work,
-               leave for work, ready to go out]
+               leave for work, ready to go out, off out, last one out, last out of, last to leave, empty kitchen,
+               empty room, nobody in here]
       weak: [leave, leaving, away]
     examples:
       - I'm heading out now, see you later
@@ -1547,6 +1548,21 @@ needs:
     goals:
       - {role: perishable_food, named: prefer, into: food_storage, when: [not_in_fridge],
          why: "food left out draws pests: into the fridge, the food named if any"}
+
+  hot_water_bottle:
+    description: filling a hot-water bottle (water boiled in a kettle)
+    cues:
+      strong: [hot-water bottle, hot water bottle, hottie, water bottle for bed]
+      weak: [bed warmer]
+    examples:
+      - could you fill my hot-water bottle before bed
+      - I need a hottie for my feet tonight
+      - my hot water bottle has gone cold
+    goals:
+      - {role: kettle, state: FILLED, why: a hot-water bottle is filled from a boiled kettle}
+      - {role: kettle, state: HOT, why: boiled on the stove}
+      - {role: cooking_pot, pick: first, state: FILLED, unless_present: [kettle], why: "with no kettle, a pot of water"}
+      - {role: cooking_pot, pick: first, state: HOT, unless_present: [kettle], why: heated on the stove}
 
   need_light:
     description: too dark to see
