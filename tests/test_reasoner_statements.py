@@ -261,3 +261,8 @@ def test_a_thing_said_not_to_belong_where_it_is_goes_where_it_usually_goes() -> 
     assert goals("The knife shouldn't be on the counter.", scene) == ["Drawer contains Knife"]
     assert goals("That knife on the counter cannot be where it is.", scene) == ["Drawer contains Knife"]
     assert goals("The knife shouldn't be in the drawer.", scene) == []  # it is not there: nothing to change
+
+
+def test_the_subjects_of_a_second_placing_verb_are_its_own() -> None:
+    assert goals("The keys go in the drawer, and the remote and the card go on the coffee table.", living_room()) \
+        == ["Drawer contains KeyChain", "CoffeeTable contains RemoteControl, CreditCard"]

@@ -220,14 +220,18 @@ def _owner(token: Any, predicates: Sequence[Any], sentence: Sequence[Any]) -> An
     before = [p for p in predicates if p.i <= token.i]
     linear = before[-1] if before else predicates[0]
     node = token  # the tree's own predicate, when no other request lies between them ("but don't shut it")
+    subject = False  # the path went up through a subject ("..., and the remote and the card go on the table")
     for _ in range(64):
         if node in predicates:
             low, high = sorted((node.i, token.i))
-            if node.i > token.i and any(t.lower_ in ("but", "and", ",", ";") for t in token.doc[token.i + 1 : node.i]):
+            if node.i > token.i and not subject and \
+                    any(t.lower_ in ("but", "and", ",", ";") for t in token.doc[token.i + 1 : node.i]):
                 return linear  # "put A, B and C in a cabinet, but leave D": the list belongs to "put"
             return node if not any(low < p.i < high for p in predicates) else linear
         if node.head.i == node.i:
             break
+        subject = subject or (node.dep_ == "nsubj" and node.head in predicates
+                              and _lemma(node.head) in vocabulary().subject_placing)
         node = node.head
     return linear
 
@@ -319,6 +323,11 @@ def read_frames(text: str, similar_verb: Callable[[str], str | None] | None = No
     return frames
 
 
+def _thing_like(token: Any) -> bool:
+    """A noun or pronoun, or a word the small parser mistags that names an object ("the remote" as ADJ)."""
+    return token.pos_ in ("NOUN", "PROPN", "PRON") or token.lower_ in object_words()
+
+
 def _says_how_things_are(copula: Any, *, negated: bool = False) -> bool:
     """A clause of 'be' with a thing as its subject and no modal or negation: how things are. With
     ``negated``: one that says, with a negation, how a thing should not be ("the knife can't be there")."""
@@ -327,7 +336,7 @@ def _says_how_things_are(copula: Any, *, negated: bool = False) -> bool:
     if _lemma(copula) != "be" or denial != negated or (not negated and any(c.tag_ == "MD" for c in copula.children)):
         return False
     return _describes(copula, subject, False) is not None and subject is not None and \
-        subject.lower_ not in _SPEAKERS and subject.pos_ in ("NOUN", "PROPN", "PRON")
+        subject.lower_ not in _SPEAKERS and _thing_like(subject)
 
 
 #: "... would be better/safer/a good home": a place said to suit a thing better.
@@ -565,7 +574,7 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
         notes.append(f"'{predicate.lower_} the ... on/in ...' read as 'put'")
     front = False
     described = _describes(predicate, subject, negated) and not then
-    if lemma in vocab.subject_placing and subject is not None and subject.pos_ in ("NOUN", "PROPN", "PRON") and \
+    if lemma in vocab.subject_placing and subject is not None and _thing_like(subject) and \
             subject.lower_ not in _SPEAKERS and goal_pps and not described:
         verb, front = "put", True  # "the cutlery goes in the drawer": put the cutlery in the drawer
         notes.append(f"'{predicate.lower_}' with the thing as its subject read as 'put'")
