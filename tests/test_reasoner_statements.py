@@ -266,3 +266,9 @@ def test_a_thing_said_not_to_belong_where_it_is_goes_where_it_usually_goes() -> 
 def test_the_subjects_of_a_second_placing_verb_are_its_own() -> None:
     assert goals("The keys go in the drawer, and the remote and the card go on the coffee table.", living_room()) \
         == ["Drawer contains KeyChain", "CoffeeTable contains RemoteControl, CreditCard"]
+
+
+def test_things_after_the_place_go_there_too() -> None:
+    assert goals("Put the bread in the fridge, and the egg as well.", kitchen()) == ["Fridge contains Bread, Egg"]
+    assert goals("Put the egg in the pan and the pan in the fridge.", kitchen()) == [
+        "Pan contains Egg", "Fridge contains Pan"]

@@ -707,6 +707,12 @@ def _read_clause(clause: RawClause, position: int, reader: ObjectReader, present
     if near and source:  # "grab the phone off the counter next to the bread": where the phone is, not a goal
         destination_part, preposition, near = [], None, False
     destination, destination_states = _destination(destination_part, reader, present, context, notes, lost)
+    if intent == Intent.PUT and destination is not None and "and" in destination_part and objects.groups:
+        more = reader.read(destination_part[destination_part.index("and") + 1:])
+        carried = [g for g in more.groups if all(knowledge.can_place(t, destination, force=True) for t in g.items)]
+        if carried and len(carried) == len(more.groups):  # "put the bread in the fridge, and the egg as well"
+            objects = replace(objects, groups=objects.groups + tuple(carried))
+            notes.append(f"'{' '.join(g.phrase for g in carried)}' after the place: into the {destination} too")
     if destination is None and any(t in _HOLDER_WORDS for t in destination_part):
         destination = _own_holder(objects, present)
         if destination is not None:  # "hang the towel on its rack": the receptacle made for it
