@@ -272,3 +272,8 @@ def test_things_after_the_place_go_there_too() -> None:
     assert goals("Put the bread in the fridge, and the egg as well.", kitchen()) == ["Fridge contains Bread, Egg"]
     assert goals("Put the egg in the pan and the pan in the fridge.", kitchen()) == [
         "Pan contains Egg", "Fridge contains Pan"]
+
+
+def test_into_says_where_a_thing_goes_never_where_it_is() -> None:
+    assert goals("When you've put the keys from the coffee table into the drawer, turn off the light.",
+                 living_room()) == ["Drawer contains KeyChain", "LightSwitch is OFF"]

@@ -510,10 +510,11 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
                 if place is not None and place.i not in keep:
                     locatives.append(_locative(head, place, stop=predicate.i if owns_request else None))
         elif token.dep_ == "prep" and _is_goal_prep(token) and token not in goal_pps and \
+                token.lower_ not in ("into", "onto") and \
                 head.dep_ != "pobj" and any(c.dep_ == "pobj" for c in token.children) and \
                 not (head.dep_ == "conj" and (_placing(lemma) or lemma in vocab.subject_placing)):
             # ("... and the watch in the box", "the soap goes on the counter and the spray in a cabinet": a gapped
-            # place, not where the thing is)
+            # place, not where the thing is; "into" and "onto" say where a thing goes, never where it is)
             drop.update(t.i for t in token.subtree)
             locatives.append(_locative(head, token))
     if len(goal_pps) >= 2 and _placing(lemma) and goal_pps[0].lower_ not in ("next", "beside", "near", "by",
