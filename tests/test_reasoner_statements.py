@@ -277,3 +277,8 @@ def test_things_after_the_place_go_there_too() -> None:
 def test_into_says_where_a_thing_goes_never_where_it_is() -> None:
     assert goals("When you've put the keys from the coffee table into the drawer, turn off the light.",
                  living_room()) == ["Drawer contains KeyChain", "LightSwitch is OFF"]
+
+
+def test_beside_it_is_where_the_thing_just_named_goes() -> None:
+    assert goals("Move the laptop onto the coffee table and put the remote beside it.", living_room()) == [
+        "CoffeeTable contains Laptop", "CoffeeTable contains RemoteControl"]

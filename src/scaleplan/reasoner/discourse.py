@@ -36,6 +36,7 @@ class Discourse:
     refers: dict[str, int] = field(default_factory=dict)  # type -> clause that last touched it
     parents: dict[str, str] = field(default_factory=dict)  # type -> the type its first instance stands on
     placed_in: dict[str, int] = field(default_factory=dict)  # destination type -> clause that last used it
+    put_at: dict[str, str] = field(default_factory=dict)  # thing -> where this instruction puts it
     last_intent: Intent | None = None
     last_verb: str | None = None
     last_destination: str | None = None
@@ -132,6 +133,8 @@ def remember(context: Discourse, groups: Sequence[ObjectGroup], destination: str
         context.sliced |= set(names)
     if destination:  # a shared destination alone does not order two clauses
         context.placed_in[destination] = position
+        if intent == Intent.PUT:
+            context.put_at.update((name, destination) for name in names)
     for name in names:
         info = known_type(name)
         context.refers[info.base_type if info is not None and info.base_type else name] = position

@@ -215,6 +215,11 @@ _DOORS = frozenset({"door", "doors", "lid", "it"})
 _SHUTTING = {Intent.CLOSE.value: GoalState.CLOSED, Intent.OPEN.value: GoalState.OPENED}
 
 
+def _pronoun_only(words: Sequence[str]) -> bool:
+    content = [w for w in words if w not in FILLERS and w not in NEAR_WORDS and w != "to"]
+    return bool(content) and all(w in ("it", "them", "that", "this") for w in content)
+
+
 def _door_of_the_place(raw: Sequence[RawClause], readings: list[ClauseReading], lost: list[list[str]],
                        scene_types: Sequence[str] | Scene, present: frozenset[str],
                        notes: list[str]) -> list[ClauseReading]:
@@ -730,9 +735,11 @@ def _read_clause(clause: RawClause, position: int, reader: ObjectReader, present
             placed, _ = _destination(second, reader, present, context, [], [])
             if placed is not None:
                 destination, near = placed, False
+    if near and context.last_objects and _pronoun_only(destination_part):
+        destination = context.last_objects[-1]  # "put the pen beside it": beside the thing just named
     if near and destination is not None:
         landmark = destination
-        destination = context.parents.get(landmark)
+        destination = context.put_at.get(landmark) or context.parents.get(landmark)
         if destination is None:
             lost.append(f"{preposition} {landmark} (not a receptacle; the scene does not say what it stands on)")
         else:
