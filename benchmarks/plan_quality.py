@@ -11,7 +11,8 @@ plan is measured as written. Rows:
 - plan.py for built-in scenes that says it cannot run on real AI2-THOR;
 - plans that leave something on or open that was off or closed at the start and neither the task's goals nor
   the instruction's reading asks for;
-- plans acting inside a closed receptacle (a primitive on an object enclosed in a closed Fridge, Drawer, ...);
+- plans acting inside a closed receptacle (a primitive on an object enclosed in a closed Fridge, Drawer, ..., or a
+  PutObject onto one);
 - plans that put an instrument (Knife, ButterKnife) on the floor (DropHandObject), or end with one in a hand;
 - robots used, plans using more than one robot among those with several subtasks, mean makespan, idle
   robot-steps (team size x makespan - steps), and makespan / bound, the bound being the longest subtask on its
@@ -55,8 +56,9 @@ DEMO = [
     ("FloorPlan14", "Fry an egg in the pan"),
 ]
 SLICERS = ("Knife", "ButterKnife")
-ACTS_ON = frozenset({"PickupObject", "SliceObject", "CleanObject", "ToggleObjectOn", "ToggleObjectOff",
-                     "BreakObject", "OpenObject", "CloseObject", "PushObject", "PullObject"})
+# PutObject's objectId is the receptacle it puts into: a Plate inside a closed Cabinet counts
+ACTS_ON = frozenset({"PickupObject", "PutObject", "SliceObject", "CleanObject", "ToggleObjectOn", "ToggleObjectOff",
+                     "BreakObject", "OpenObject", "CloseObject", "PushObject", "PullObject", "FillObjectWithLiquid"})
 
 
 @dataclasses.dataclass
@@ -192,6 +194,7 @@ def main() -> None:
     parser.add_argument("--no-faults", action="store_true", help="skip the fault-injection rows")
     parser.add_argument("--limit", type=int, help="at most N MAT2-THOR-R tasks")
     parser.add_argument("--no-tidy", action="store_true", help="plan without the tidy-up stage")
+    parser.add_argument("--per-plan", action="store_true", help="also print each plan's makespan and bounds")
     options = parser.parse_args()
     extra = {"tidy": False} if options.no_tidy else {}
     n = {k: 0 for k in ("cases", "plans", "valid_fail", "replay_ok", "replay_n", "builtin_refuse", "builtin",
@@ -201,6 +204,9 @@ def main() -> None:
     idle: list[int] = []
     ratios: list[float] = []
     workload_ratios: list[float] = []
+    mat2_ratios: list[float] = []
+    mat2_workload_ratios: list[float] = []
+    per_plan: list[str] = []
     fault_rows = None if options.no_faults else 0
     for case in cases(options.limit):
         n["cases"] += 1
@@ -231,12 +237,18 @@ def main() -> None:
         robots_used.append(used)
         makespans.append(outcome.schedule.makespan)
         idle.append(len(case.team) * outcome.schedule.makespan - len(steps))
-        bound = lower_bound(outcome)
+        mat2 = case.name.startswith("mat2r")
+        bound, workload = lower_bound(outcome), workload_bound(outcome)
         if bound:
             ratios.append(outcome.schedule.makespan / bound)
-        bound = workload_bound(outcome)
-        if bound:
-            workload_ratios.append(outcome.schedule.makespan / bound)
+            if mat2:
+                mat2_ratios.append(outcome.schedule.makespan / bound)
+        if workload:
+            workload_ratios.append(outcome.schedule.makespan / workload)
+            if mat2:
+                mat2_workload_ratios.append(outcome.schedule.makespan / workload)
+        per_plan.append(f"{case.name}: makespan {outcome.schedule.makespan}, bound {bound}, one-robot bound "
+                        f"{workload}, robots {used}/{len(case.team)}, subtasks {len(outcome.subtasks)}")
         if len(outcome.subtasks) > 1:
             n["multi_n"] += 1
             n["multi"] += used > 1
@@ -268,6 +280,8 @@ def main() -> None:
         ("makespan / bound (mean)", mean(ratios)),
         ("makespan / bound (max)", f"{max(ratios):.2f}" if ratios else "n/a"),
         ("makespan / bound with one-robot workloads (mean)", mean(workload_ratios)),
+        ("MAT2-THOR-R only: makespan / bound (mean)", mean(mat2_ratios)),
+        ("MAT2-THOR-R only: makespan / bound with one-robot workloads (mean)", mean(mat2_workload_ratios)),
         ("injected faults that took effect", "n/a" if fault_rows is None else str(n["faults"])),
         ("  goals met without execution repair", "n/a" if fault_rows is None else str(n["without"])),
         ("  goals met with execution repair", "n/a" if fault_rows is None else str(n["with"])),
@@ -277,6 +291,8 @@ def main() -> None:
     print(f"|{'-' * (width + 2)}|-------|")
     for label, value in rows:
         print(f"| {label.ljust(width)} | {value} |")
+    if options.per_plan:
+        print("\n".join(per_plan))
 
 
 if __name__ == "__main__":

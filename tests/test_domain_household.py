@@ -257,7 +257,8 @@ def test_to_ground_action_reads_hidden_arguments_from_the_state() -> None:
         GroundAction("pickupobject", ("robot1", "apple_1", "countertop_1", "mass-any"))  # no capacity limit
     holding = hp.problem.init | {Atom("holding", ("robot1", "knife_1"))}
     assert to_ground_action(hp, Step(0, "robot1", "SliceObject", ("Tomato",)), holding) == \
-        GroundAction("sliceobject", ("robot1", "tomato_1", "knife_1", "kind-tomato", "kind-tomatosliced"))
+        GroundAction("sliceobject", ("robot1", "tomato_1", "knife_1", "kind-tomato", "kind-tomatosliced",
+                                    "countertop_1"))
     with pytest.raises(UnknownObjectError, match="robot9"):
         to_ground_action(hp, Step(0, "robot9", "GoToObject", ("Apple",)))
 

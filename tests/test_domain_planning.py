@@ -46,7 +46,8 @@ def _solve(team: Team, terminal: str, scene_extra: int = 0) -> tuple[HouseholdPr
 
 
 def _names(plan: Sequence[GroundAction]) -> list[str]:
-    return [a.name for a in plan]
+    """Action names, an action on something in a portable receptacle (``-nested``) named as the plain one."""
+    return [a.name.removesuffix("-nested") for a in plan]
 
 
 GO_PLUNGER = GroundAction("gotoobject", ("robot1", "plunger_1"))
@@ -67,7 +68,8 @@ def test_pickup_with_a_full_hand_is_not_applicable() -> None:
     hp = problem_from_scene(kitchen(), ONE_ROBOT)
     plan = [GroundAction("gotoobject", ("robot1", "knife_1")), GroundAction("gotoobject", ("robot1", "tomato_1")),
             GroundAction("pickupobject", ("robot1", "knife_1", "countertop_1", "mass-any")),
-            GroundAction("sliceobject", ("robot1", "tomato_1", "knife_1", "kind-tomato", "kind-tomatosliced")),
+            GroundAction("sliceobject", ("robot1", "tomato_1", "knife_1", "kind-tomato", "kind-tomatosliced",
+                                            "countertop_1")),
             GroundAction("pickupobject", ("robot1", "tomato_1", "countertop_1", "mass-any"))]
     message = _check(hp, plan)
     assert "robot1 is already holding something" in message, message
@@ -86,7 +88,8 @@ def test_a_robot_without_the_skill_cannot_slice() -> None:
     hp = problem_from_scene(kitchen(), NO_SLICER)
     plan = [GroundAction("gotoobject", ("robot1", "knife_1")), GroundAction("gotoobject", ("robot1", "tomato_1")),
             GroundAction("pickupobject", ("robot1", "knife_1", "countertop_1", "mass-any")),
-            GroundAction("sliceobject", ("robot1", "tomato_1", "knife_1", "kind-tomato", "kind-tomatosliced"))]
+            GroundAction("sliceobject", ("robot1", "tomato_1", "knife_1", "kind-tomato", "kind-tomatosliced",
+                                         "countertop_1"))]
     assert "robot1 lacks the skill SliceObject" in _check(hp, plan)
     goal = with_goal(hp, (Literal(Atom("sliced", ("tomato_1",))),))
     assert PLANNERS["builtin"].solve(DOMAIN, goal.problem, timeout=30).status is PlanStatus.UNSOLVABLE
@@ -122,7 +125,7 @@ def test_sliced_bread_into_the_toaster_with_one_robot_puts_the_knife_down() -> N
     _, plan = _solve(ONE_ROBOT, "PutObject(BreadSliced, Toaster)")
     names = _names(plan)
     slice_at = names.index("sliceobject")
-    pick_bread = next(i for i, a in enumerate(plan) if a.name == "pickupobject" and a.args[1] == "bread_1")
+    pick_bread = max(i for i, a in enumerate(plan) if a.name.startswith("pickupobject") and a.args[1] == "bread_1")
     assert slice_at < pick_bread  # the Toaster takes only slices
     releases = {"putobject", "drophandobject", "throwobject", "cleanobject-held"}
     assert any(n in releases for n in names[slice_at:pick_bread])

@@ -64,10 +64,20 @@
     :effect (at ?r ?o))
 
   ; ============================== holding ==============================
+  ; An object inside a closed receptacle cannot be reached, directly or nested (on a Plate in a closed
+  ; Cabinet): each action on an object in a portable receptacle (-nested) names what that one is in, ?outer,
+  ; which must not be closed. The plain actions are for objects in fixed receptacles.
   (:action pickupobject
     :parameters (?r - robot ?o - item ?from - item ?c - massclass)
     :precondition (and (can-pickupobject ?r) (at ?r ?o) (handempty ?r) (pickupable ?o)
-                       (in ?o ?from) (not (shut ?from)) (not (held ?from))
+                       (in ?o ?from) (not (shut ?from)) (not (pickupable ?from))
+                       (mass-class ?o ?c) (lifts ?r ?c))
+    :effect (and (holding ?r ?o) (held ?o) (not (handempty ?r)) (not (in ?o ?from)) (not (occupied ?from))))
+
+  (:action pickupobject-nested
+    :parameters (?r - robot ?o - item ?from - item ?c - massclass ?outer - item)
+    :precondition (and (can-pickupobject ?r) (at ?r ?o) (handempty ?r) (pickupable ?o)
+                       (in ?o ?from) (not (shut ?from)) (pickupable ?from) (receptacle ?from) (in ?from ?outer) (not (shut ?outer))
                        (mass-class ?o ?c) (lifts ?r ?c))
     :effect (and (holding ?r ?o) (held ?o) (not (handempty ?r)) (not (in ?o ?from)) (not (occupied ?from))))
 
@@ -75,7 +85,16 @@
     :parameters (?r1 - robot ?r2 - robot ?o - item ?from - item ?c - massclass)
     :precondition (and (not (= ?r1 ?r2)) (can-pickupobject ?r1) (can-pickupobject ?r2)
                        (at ?r1 ?o) (at ?r2 ?o) (handempty ?r1) (handempty ?r2) (pickupable ?o)
-                       (in ?o ?from) (not (shut ?from)) (not (held ?from))
+                       (in ?o ?from) (not (shut ?from)) (not (pickupable ?from))
+                       (mass-class ?o ?c) (lifts-together ?r1 ?r2 ?c))
+    :effect (and (holding ?r1 ?o) (holding ?r2 ?o) (held ?o) (joint ?o)
+                 (not (handempty ?r1)) (not (handempty ?r2)) (not (in ?o ?from)) (not (occupied ?from))))
+
+  (:action pickupobject-together-nested
+    :parameters (?r1 - robot ?r2 - robot ?o - item ?from - item ?c - massclass ?outer - item)
+    :precondition (and (not (= ?r1 ?r2)) (can-pickupobject ?r1) (can-pickupobject ?r2)
+                       (at ?r1 ?o) (at ?r2 ?o) (handempty ?r1) (handempty ?r2) (pickupable ?o)
+                       (in ?o ?from) (not (shut ?from)) (pickupable ?from) (receptacle ?from) (in ?from ?outer) (not (shut ?outer))
                        (mass-class ?o ?c) (lifts-together ?r1 ?r2 ?c))
     :effect (and (holding ?r1 ?o) (holding ?r2 ?o) (held ?o) (joint ?o)
                  (not (handempty ?r1)) (not (handempty ?r2)) (not (in ?o ?from)) (not (occupied ?from))))
@@ -83,8 +102,16 @@
   (:action putobject
     :parameters (?r - robot ?o - item ?p - item ?k - kind ?kp - kind)
     :precondition (and (can-putobject ?r) (at ?r ?p) (holding ?r ?o) (not (joint ?o))
-                       (receptacle ?p) (destination ?p) (not (= ?o ?p)) (not (shut ?p)) (not (held ?p))
+                       (receptacle ?p) (destination ?p) (not (= ?o ?p)) (not (shut ?p)) (not (pickupable ?p))
                        (not (single-slot ?p))
+                       (kind ?o ?k) (kind ?p ?kp) (fits ?k ?kp))
+    :effect (and (in ?o ?p) (handempty ?r) (not (holding ?r ?o)) (not (held ?o))))
+
+  (:action putobject-nested   ; onto a portable receptacle (a Plate), which lies in ?outer
+    :parameters (?r - robot ?o - item ?p - item ?k - kind ?kp - kind ?outer - item)
+    :precondition (and (can-putobject ?r) (at ?r ?p) (holding ?r ?o) (not (joint ?o))
+                       (receptacle ?p) (destination ?p) (not (= ?o ?p)) (not (shut ?p)) (pickupable ?p)
+                       (in ?p ?outer) (not (shut ?outer)) (not (single-slot ?p))
                        (kind ?o ?k) (kind ?p ?kp) (fits ?k ?kp))
     :effect (and (in ?o ?p) (handempty ?r) (not (holding ?r ?o)) (not (held ?o))))
 
@@ -92,8 +119,18 @@
     :parameters (?r1 - robot ?r2 - robot ?o - item ?p - item ?k - kind ?kp - kind)
     :precondition (and (not (= ?r1 ?r2)) (can-putobject ?r1) (can-putobject ?r2) (at ?r1 ?p) (at ?r2 ?p)
                        (holding ?r1 ?o) (holding ?r2 ?o) (joint ?o)
-                       (receptacle ?p) (destination ?p) (not (= ?o ?p)) (not (shut ?p)) (not (held ?p))
+                       (receptacle ?p) (destination ?p) (not (= ?o ?p)) (not (shut ?p)) (not (pickupable ?p))
                        (not (single-slot ?p))
+                       (kind ?o ?k) (kind ?p ?kp) (fits ?k ?kp))
+    :effect (and (in ?o ?p) (handempty ?r1) (handempty ?r2) (not (holding ?r1 ?o)) (not (holding ?r2 ?o))
+                 (not (held ?o)) (not (joint ?o))))
+
+  (:action putobject-together-nested
+    :parameters (?r1 - robot ?r2 - robot ?o - item ?p - item ?k - kind ?kp - kind ?outer - item)
+    :precondition (and (not (= ?r1 ?r2)) (can-putobject ?r1) (can-putobject ?r2) (at ?r1 ?p) (at ?r2 ?p)
+                       (holding ?r1 ?o) (holding ?r2 ?o) (joint ?o)
+                       (receptacle ?p) (destination ?p) (not (= ?o ?p)) (not (shut ?p)) (pickupable ?p)
+                       (in ?p ?outer) (not (shut ?outer)) (not (single-slot ?p))
                        (kind ?o ?k) (kind ?p ?kp) (fits ?k ?kp))
     :effect (and (in ?o ?p) (handempty ?r1) (handempty ?r2) (not (holding ?r1 ?o)) (not (holding ?r2 ?o))
                  (not (held ?o)) (not (joint ?o))))
@@ -167,9 +204,19 @@
 
   ; ============================== changing objects ==============================
   (:action sliceobject
-    :parameters (?r - robot ?o - item ?knife - item ?k - kind ?ks - kind)
+    :parameters (?r - robot ?o - item ?knife - item ?k - kind ?ks - kind ?on - item)
     :precondition (and (can-sliceobject ?r) (at ?r ?o) (holding ?r ?knife) (slicer ?knife)
-                       (not (joint ?knife)) (sliceable ?o) (not (sliced ?o)) (not (held ?o))
+                       (not (joint ?knife)) (sliceable ?o) (not (sliced ?o))
+                       (in ?o ?on) (not (shut ?on)) (not (pickupable ?on))
+                       (kind ?o ?k) (slices-into ?k ?ks))
+    :effect (and (sliced ?o) (kind ?o ?ks) (not (kind ?o ?k))))
+
+  (:action sliceobject-nested   ; on a portable receptacle, which lies in ?outer
+    :parameters (?r - robot ?o - item ?knife - item ?k - kind ?ks - kind ?on - item ?outer - item)
+    :precondition (and (can-sliceobject ?r) (at ?r ?o) (holding ?r ?knife) (slicer ?knife)
+                       (not (joint ?knife)) (sliceable ?o) (not (sliced ?o))
+                       (in ?o ?on) (not (shut ?on)) (pickupable ?on) (receptacle ?on) (in ?on ?outer)
+                       (not (shut ?outer))
                        (kind ?o ?k) (slices-into ?k ?ks))
     :effect (and (sliced ?o) (kind ?o ?ks) (not (kind ?o ?k))))
 

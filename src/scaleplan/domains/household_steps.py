@@ -37,9 +37,13 @@ State = frozenset[Atom]
 ACTIONS: Mapping[str, tuple[str | None, tuple[int, ...], tuple[int, ...]]] = MappingProxyType({
     "gotoobject": ("GoToObject", (0,), (1,)),
     "pickupobject": ("PickupObject", (0,), (1,)),
+    "pickupobject-nested": ("PickupObject", (0,), (1,)),
     "pickupobject-together": ("PickupObject", (0, 1), (2,)),
+    "pickupobject-together-nested": ("PickupObject", (0, 1), (2,)),
     "putobject": ("PutObject", (0,), (1, 2)),
+    "putobject-nested": ("PutObject", (0,), (1, 2)),
     "putobject-together": ("PutObject", (0, 1), (2, 3)),
+    "putobject-together-nested": ("PutObject", (0, 1), (2, 3)),
     "putobject-slot": ("PutObject", (0,), (1, 2)),
     "putobject-together-slot": ("PutObject", (0, 1), (2, 3)),
     "drophandobject": ("DropHandObject", (0,), (1,)),
@@ -51,6 +55,7 @@ ACTIONS: Mapping[str, tuple[str | None, tuple[int, ...], tuple[int, ...]]] = Map
     "switchon": ("SwitchOn", (0,), (1,)),
     "switchoff": ("SwitchOff", (0,), (1,)),
     "sliceobject": ("SliceObject", (0,), (1,)),
+    "sliceobject-nested": ("SliceObject", (0,), (1,)),
     "cleanobject": ("CleanObject", (0,), (1,)),
     "cleanobject-held": ("CleanObject", (0,), (1,)),
     "breakobject": ("BreakObject", (0,), (1,)),
@@ -74,9 +79,13 @@ SKILL_OF: Mapping[str, str | None] = MappingProxyType({name: spec[0] for name, s
 _GOAL_EFFECT: Mapping[str, tuple[str, tuple[int, ...], bool]] = MappingProxyType({
     "gotoobject": ("at", (0, 1), True),
     "pickupobject": ("held", (1,), True),
+    "pickupobject-nested": ("held", (1,), True),
     "pickupobject-together": ("held", (2,), True),
+    "pickupobject-together-nested": ("held", (2,), True),
     "putobject": ("in", (1, 2), True),
+    "putobject-nested": ("in", (1, 2), True),
     "putobject-together": ("in", (2, 3), True),
+    "putobject-together-nested": ("in", (2, 3), True),
     "putobject-slot": ("in", (1, 2), True),
     "putobject-together-slot": ("in", (2, 3), True),
     "drophandobject": ("held", (1,), False),
@@ -88,6 +97,7 @@ _GOAL_EFFECT: Mapping[str, tuple[str, tuple[int, ...], bool]] = MappingProxyType
     "switchon": ("toggled", (1,), True),
     "switchoff": ("toggled", (1,), False),
     "sliceobject": ("sliced", (1,), True),
+    "sliceobject-nested": ("sliced", (1,), True),
     "cleanobject": ("cleaned", (1,), True),
     "cleanobject-held": ("cleaned", (1,), True),
     "breakobject": ("broken", (1,), True),
@@ -192,11 +202,14 @@ def _schema(hp: HouseholdProblem, skill: str, items: list[str], robot: str, stat
         return GroundAction("gotoobject", (robot, obj))
     if skill == "PickupObject":
         source = _value(state, "in", obj, "?from")
-        return GroundAction("pickupobject", (robot, obj, source, _value(init, "mass-class", obj, "?c")))
+        args = (robot, obj, source, _value(init, "mass-class", obj, "?c"))
+        return _nested(hp, "pickupobject", args, source, state)
     if skill == "PutObject":
         kind = _sliced_kind(hp, obj) if pieces else _value(state, "kind", obj, "?k")
-        name = "putobject-slot" if _has(init, "single-slot", items[1]) else "putobject"
-        return GroundAction(name, (robot, obj, items[1], kind, _value(state, "kind", items[1], "?kp")))
+        args = (robot, obj, items[1], kind, _value(state, "kind", items[1], "?kp"))
+        if _has(init, "single-slot", items[1]):
+            return GroundAction("putobject-slot", args)
+        return _nested(hp, "putobject", args, items[1], state)
     if skill in ("DropHandObject", "ThrowObject"):
         return GroundAction(skill.lower(), (robot, obj, _floor(hp)))
     if skill == "OpenObject":
@@ -210,12 +223,21 @@ def _schema(hp: HouseholdProblem, skill: str, items: list[str], robot: str, stat
         knives = [a.args[1] for a in _facts(state, "holding", robot) if _has(init, "slicer", a.args[1])]
         knife = knives[0] if knives else "?knife"
         kind = _value(state, "kind", obj, "?k")
-        return GroundAction("sliceobject", (robot, obj, knife, kind, _value(init, "slices-into", kind, "?ks")))
+        on = _value(state, "in", obj, "?on")
+        args = (robot, obj, knife, kind, _value(init, "slices-into", kind, "?ks"), on)
+        return _nested(hp, "sliceobject", args, on, state)
     if skill == "CleanObject" and _has(state, "holding", robot, obj):
         basins = sorted(a.args[0] for a in init if a.predicate == "basin")
         near = [b for b in basins if _has(state, "at", robot, b)]
         return GroundAction("cleanobject-held", (robot, obj, (near or basins or ["?b"])[0]))
     return GroundAction(skill.lower(), (robot, obj))
+
+
+def _nested(hp: HouseholdProblem, name: str, args: tuple[str, ...], receptacle: str, state: State) -> GroundAction:
+    """``name`` on ``args``, or its ``-nested`` form naming what ``receptacle`` lies in when it is portable."""
+    if not _has(hp.problem.init, "pickupable", receptacle):
+        return GroundAction(name, args)
+    return GroundAction(f"{name}-nested", (*args, _value(state, "in", receptacle, "?outer")))
 
 
 def render(hp: HouseholdProblem, action: GroundAction) -> str:

@@ -230,6 +230,12 @@ class Relevance:
             self._uses[schema.name] = found
         return found
 
+    def _consumes(self, schema: ActionSchema, var: str) -> bool:
+        """Does ``schema`` delete a positive fluent precondition naming ``var`` after its first argument, the
+        place or holder of something ((in ?o ?from) for a pickup)? The actor (a robot) is never one."""
+        deleted = set(schema.del_effects)
+        return var not in self.actors and any(a in deleted and var in a.args[1:] for a in self.uses(schema)[var][1])
+
     def _waits(self, schema: ActionSchema, var: str, free: set[str]) -> bool:
         """Does every fluent precondition on ``var`` also mention another free parameter?"""
         patterns = self.uses(schema)[var][1]
@@ -292,6 +298,10 @@ class Relevance:
             self._read((_OBJECTS,))
             values = sorted(o for o in self.objects if static_ok(o))
         if values or (restricted and (fluents or waiting)):
+            return values
+        if self._consumes(schema, var):
+            # where a bound object is now, and the action takes it from there (pickup's source): choosing a
+            # new such place would be a detour through it, never the way to a need
             return values
         # No object yet: any object the static facts allow (a knife must be fetched to slice).
         if statics:

@@ -71,6 +71,12 @@ def integrate(domain: Domain, hp: HouseholdProblem, subtasks: Sequence[Subtask],
                 again = produce(subtask, (other,), state)
                 if not isinstance(again, str):
                     robots, produced = (other,), again
+        if isinstance(produced, str) and len(team) > 1:
+            # or only several together can (an earlier subtask left the plate in the closed, running microwave:
+            # one robot switches it off, one opens it, one puts the tomato on the plate)
+            again = produce(subtask, tuple(team), state)
+            if not isinstance(again, str):
+                robots, produced = tuple(team), again
         if isinstance(produced, str):
             failures.append(f"{subtask.id} ({subtask.description}): {produced}")
             continue
