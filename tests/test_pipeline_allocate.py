@@ -23,12 +23,16 @@ def test_independent_subtasks_run_in_parallel() -> None:
     assert len(result.robots_used) == 3
 
 
-def test_dependent_subtask_waits() -> None:
+def test_dependent_subtask_prepares_beside_and_reaches_its_goal_after() -> None:
     tasks = (AllocationTask("slice"), AllocationTask("serve", depends_on=("slice",)))
     options = {"slice": (Option(("robot1",), 4),), "serve": (Option(("robot2",), 2),)}
     result = allocate(tasks, options, TEAM)
-    assert result.start["serve"] == 4
-    assert result.makespan == 6
+    assert result.start["serve"] == 0  # robot2 fetches the plate while robot1 slices
+    assert result.makespan == 5  # and serves the step after the slicing ends
+    # a free robot is worth more than the one that just finished (4 + 4 = 8): "first A, then B" in 5
+    options = {"slice": (Option(("robot1",), 4),), "serve": (Option(("robot1",), 4), Option(("robot2",), 4))}
+    result = allocate(tasks, options, TEAM)
+    assert result.assignment["serve"].robots == ("robot2",) and result.makespan == 5
 
 
 def test_coalition_blocks_all_members() -> None:
@@ -81,7 +85,7 @@ def test_interchangeable_robots_scale_past_the_old_enumeration_cliff() -> None:
     options = {t.id: tuple(Option((r,), 3 + i % 2) for r in team) for i, t in enumerate(tasks)}
     result = allocate(tasks, options, team, time_limit=30.0)
     assert result.exact  # 30^24 assignments; the robots are one class, so a handful of choices per subtask
-    assert result.makespan == 7  # t2 (3) then t3 (4) is the longest chain
+    assert result.makespan == 4  # t3 (4) prepares beside t2 (3) and ends the step after it
 
 
 def test_symmetry_is_only_assumed_where_options_say_so() -> None:
@@ -131,4 +135,6 @@ def test_exact_matches_brute_force(problem: tuple[tuple[AllocationTask, ...], di
     assert tuple(result.assignment[t.id] for t in ordered) == best
     for t in tasks:
         for d in t.depends_on:
-            assert result.start[t.id] >= result.start[d] + result.assignment[d].duration
+            # a dependent subtask may prepare beside its dependency, and reaches its goal after it
+            after = result.start[d] + result.assignment[d].duration + min(result.assignment[t.id].duration, 1)
+            assert result.makespan >= after

@@ -202,7 +202,7 @@ def _schema(hp: HouseholdProblem, skill: str, items: list[str], robot: str, stat
         return GroundAction("gotoobject", (robot, obj))
     if skill == "PickupObject":
         source = _value(state, "in", obj, "?from")
-        args = (robot, obj, source, _value(init, "mass-class", obj, "?c"))
+        args: tuple[str, ...] = (robot, obj, source, _value(init, "mass-class", obj, "?c"))
         return _nested(hp, "pickupobject", args, source, state)
     if skill == "PutObject":
         kind = _sliced_kind(hp, obj) if pieces else _value(state, "kind", obj, "?k")

@@ -7,8 +7,10 @@ single robot can lift an object or has every skill; the team then works on the
 subtask together, all its members busy for its duration.
 
 Subtasks run in dependency order (ties: the order given). For an assignment, each
-subtask starts when its dependencies are done and all its robots are free; the
-makespan is the last end time. The best assignment (for that order) is found by
+subtask starts when all its robots are free and ends its duration later, but not
+before the step after its dependencies end (integration lets a subtask fetch what it
+needs while the one before it finishes; only reaching its goal waits: see
+:func:`finish`); the makespan is the last end time. The best assignment (for that order) is found by
 depth-first branch and bound: a greedy earliest-finish schedule is the first
 incumbent, and a partial assignment is cut when a lower bound on its makespan (the
 critical path of the rest with shortest options and current robot free times, the
@@ -108,6 +110,16 @@ def dependency_order(subtasks: Sequence[AllocationTask]) -> tuple[AllocationTask
     return tuple(ordered)
 
 
+def finish(ready: int, robots_free: int, duration: int) -> int:
+    """When a subtask ends: its robots start when all are free; a subtask waiting for others (``ready``: when
+    the last of them ends) reaches its goal no sooner than the step after.
+
+    >>> finish(0, 2, 4), finish(4, 0, 4), finish(4, 3, 4)
+    (6, 5, 7)
+    """
+    return max(robots_free + duration, ready + min(duration, 1) if ready else 0)
+
+
 def _schedule(
     ordered: Sequence[AllocationTask], choice: Sequence[Option]
 ) -> tuple[dict[str, int], int]:
@@ -115,9 +127,9 @@ def _schedule(
     end: dict[str, int] = {}
     start: dict[str, int] = {}
     for task, option in zip(ordered, choice, strict=True):
-        begin = max([end[d] for d in task.depends_on] + [free.get(r, 0) for r in option.robots] + [0])
+        begin = max([free.get(r, 0) for r in option.robots] + [0])
         start[task.id] = begin
-        end[task.id] = begin + option.duration
+        end[task.id] = finish(max([end[d] for d in task.depends_on] + [0]), begin, option.duration)
         for r in option.robots:
             free[r] = end[task.id]
     return start, max(end.values(), default=0)
@@ -166,11 +178,12 @@ def _greedy(ordered: Sequence[AllocationTask], choices: Sequence[Sequence[Option
     for task, task_options in zip(ordered, choices, strict=True):
         ready = max([end[d] for d in task.depends_on] + [0])
 
-        def finish(option: Option, ready: int = ready) -> tuple[int, tuple[int, tuple[int, ...], int]]:
-            return (max([ready] + [free.get(r, 0) for r in option.robots]) + option.duration, preference(option))
+        def ends(option: Option, ready: int = ready) -> tuple[int, tuple[int, tuple[int, ...], int]]:
+            robots_free = max([free.get(r, 0) for r in option.robots] + [0])
+            return finish(ready, robots_free, option.duration), preference(option)
 
-        best = min(task_options, key=finish)
-        end[task.id] = finish(best)[0]
+        best = min(task_options, key=ends)
+        end[task.id] = ends(best)[0]
         free.update({r: end[task.id] for r in best.robots})
         picked.append(best)
     return picked
@@ -231,7 +244,7 @@ class _BranchAndBound:
         for i in range(depth, len(self.ordered)):
             ready = max([earliest[self.index[d]] for d in self.ordered[i].depends_on] + [0])
             robots_free = min(max([free.get(r, 0) for r in o.robots]) for o in self.choices[i])
-            earliest.append(max(ready, robots_free) + self.shortest[i])
+            earliest.append(finish(ready, robots_free, self.shortest[i]))
             best = max(best, earliest[-1])
         if self.robots:
             busy = sum(free.get(r, 0) for r in self.robots) + sum(self.least_work[depth:])
@@ -288,12 +301,11 @@ class _BranchAndBound:
             if symmetric in tried:
                 continue  # the same choice up to swapping robots that are interchangeable right now
             tried.add(symmetric)
-            begin = max([ready] + [free.get(r, 0) for r in option.robots])
-            finish = begin + option.duration
+            done = finish(ready, max([free.get(r, 0) for r in option.robots] + [0]), option.duration)
             saved = {r: free.get(r) for r in option.robots}
-            end[depth] = finish
-            free.update({r: finish for r in option.robots})
-            span = max(makespan, finish)
+            end[depth] = done
+            free.update({r: done for r in option.robots})
+            span = max(makespan, done)
             now_used = used | set(option.robots)
             done_work = work + option.duration * len(option.robots)
             # A schedule as short as the best uses at least (all its robot-time) / (that makespan) robots.

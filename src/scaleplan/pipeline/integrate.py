@@ -25,7 +25,7 @@ from scaleplan.domains import household
 from scaleplan.domains.household import HouseholdProblem
 from scaleplan.errors import InputError
 from scaleplan.pddl.ground import GroundAction, State, apply_all
-from scaleplan.pddl.model import Domain
+from scaleplan.pddl.model import Domain, Literal
 from scaleplan.pipeline.allocate import Allocation
 from scaleplan.pipeline.navigation import NAVIGATION_ACTION, place_navigation
 from scaleplan.pipeline.outcome import Subtask, SubtaskPlan, TimedAction
@@ -82,8 +82,12 @@ def integrate(domain: Domain, hp: HouseholdProblem, subtasks: Sequence[Subtask],
             continue
         produced, places = place_navigation(domain, produced, location)
         location.update(places)
-        start = max([end.get(d, 0) for d in subtask.depends_on] + [0])  # robots wait action by action (_Uses)
-        times = uses.place(produced, start, _reach(domain, state, produced))
+        # "first A, then B": B's goal is reached after A's; fetching for B may run beside A (robots and
+        # objects wait action by action, _Uses)
+        start = max([end.get(d, 0) for d in subtask.depends_on] + [0])
+        gate = _first_goal_change(domain, state, produced, subtask.goal)
+        starts = [0] * gate + [start] * (len(produced) - gate)
+        times = uses.place(produced, starts, _reach(domain, state, produced))
         timed += [TimedAction(t, action, subtask.id) for t, action in zip(times, produced, strict=True)]
         end[subtask.id] = max(times, default=start - 1) + 1
         for robot in robots:
@@ -91,6 +95,18 @@ def integrate(domain: Domain, hp: HouseholdProblem, subtasks: Sequence[Subtask],
         state = apply_all(domain, state, produced)
     timed.sort(key=lambda t: (t.time, t.action))
     return Integration(tuple(timed), tuple(failures))
+
+
+def _first_goal_change(domain: Domain, state: State, plan: Sequence[GroundAction], goal: Sequence[Literal]) -> int:
+    """The index of the first action of ``plan`` that changes a goal literal's atom (0 if none does): what
+    comes before it only prepares."""
+    atoms = [lit.atom for lit in goal]
+    for i, action in enumerate(plan):
+        after = apply_all(domain, state, [action])
+        if any((a in state) != (a in after) for a in atoms):
+            return i
+        state = after
+    return 0
 
 
 def _reach(domain: Domain, state: State, plan: Sequence[GroundAction]) -> list[frozenset[str]]:
@@ -158,10 +174,10 @@ class _Uses:
         self.at: dict[str, set[int]] = {}
         self.free: dict[str, int] = {}
 
-    def place(self, plan: Sequence[GroundAction], start: int, reach: Sequence[frozenset[str]]) -> list[int]:
-        """A time for each action of ``plan`` (none before ``start``), recorded as used; ``reach`` gives per
-        action the objects it affects besides its arguments (what they hold, what holds them)."""
-        times = [start] * len(plan)
+    def place(self, plan: Sequence[GroundAction], starts: Sequence[int], reach: Sequence[frozenset[str]]) -> list[int]:
+        """A time for each action of ``plan`` (none before its entry of ``starts``), recorded as used; ``reach``
+        gives per action the objects it affects besides its arguments (what they hold, what holds them)."""
+        times = list(starts)
         pending: dict[str, list[int]] = {}  # per robot, its GoToObject actions waiting for the action they serve
         for i, action in enumerate(plan):
             robots = [a for a in action.args if a in self.robots]
@@ -169,7 +185,7 @@ class _Uses:
                 pending.setdefault(robots[0], []).append(i)
                 continue
             objects = sorted({a for a in action.args if a not in self.ignored} | (reach[i] - self.ignored))
-            when = max([start] + [self.free.get(r, 0) + len(pending.get(r, ())) for r in robots]
+            when = max([starts[i]] + [self.free.get(r, 0) + len(pending.get(r, ())) for r in robots]
                        + [self.last[o] + 1 for o in objects if o not in self.surfaces and o in self.last])
             while any(when in self.at.get(o, ()) for o in objects if o in self.surfaces):
                 when += 1
@@ -183,9 +199,10 @@ class _Uses:
                 self.last[o] = max(self.last.get(o, -1), when)
                 self.at.setdefault(o, set()).add(when)
         for robot, waiting in pending.items():  # a plan ending in GoToObject
+            first = max(starts[waiting[0]], self.free.get(robot, 0))
             for k, index in enumerate(waiting):
-                times[index] = max(start, self.free.get(robot, 0)) + k
-            self.free[robot] = max(start, self.free.get(robot, 0)) + len(waiting)
+                times[index] = first + k
+            self.free[robot] = first + len(waiting)
         return times
 
 
