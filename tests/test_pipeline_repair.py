@@ -37,7 +37,7 @@ def test_verified_mode_inserts_the_missing_step_and_the_task_succeeds(fixture: s
     assert outcome.failure is None, outcome.failure
     assert outcome.repairs, "the model's plan should have needed a repair"
     added = [a for r in outcome.repairs for a in r.inserted]
-    assert any(a.name == inserted and any(x.startswith(on) for x in a.args) for a in added), added
+    assert any(a.name.startswith(inserted) and any(x.startswith(on) for x in a.args) for a in added), added
     assert outcome.validation is not None and outcome.validation.valid
     assert outcome.execution is not None and outcome.execution.first_failure is None
     assert outcome.score is not None and outcome.score.complete

@@ -24,12 +24,13 @@ from dataclasses import dataclass
 from scaleplan.domains import household
 from scaleplan.domains.household import HouseholdProblem
 from scaleplan.errors import InputError
-from scaleplan.pddl.ground import GroundAction, State, apply_all
-from scaleplan.pddl.model import Domain, Literal
+from scaleplan.pddl.ground import GroundAction, State, apply_all, instantiate
+from scaleplan.pddl.model import Atom, Domain, Literal
 from scaleplan.pipeline.allocate import Allocation
 from scaleplan.pipeline.navigation import NAVIGATION_ACTION, place_navigation
 from scaleplan.pipeline.outcome import Subtask, SubtaskPlan, TimedAction
 from scaleplan.pipeline.relevance import PLACE_PREDICATE
+from scaleplan.planners.grounding import static_predicates
 from scaleplan.schedule import Schedule, Step
 from scaleplan.task import TerminalAction
 
@@ -47,7 +48,7 @@ def integrate(domain: Domain, hp: HouseholdProblem, subtasks: Sequence[Subtask],
               init: State, produce: Producer) -> Integration:
     """See the module docstring. Subtasks whose producer fails are left out and named in ``failures``."""
     ordered = _in_order(subtasks)
-    uses = _Uses(hp, init)
+    uses = _Uses(domain, hp, init)
     team = sorted(hp.object_ids[r] for r in robot_objects(hp))
     state = init
     end: dict[str, int] = {}
@@ -87,7 +88,7 @@ def integrate(domain: Domain, hp: HouseholdProblem, subtasks: Sequence[Subtask],
         start = max([end.get(d, 0) for d in subtask.depends_on] + [0])
         gate = _first_goal_change(domain, state, produced, subtask.goal)
         starts = [0] * gate + [start] * (len(produced) - gate)
-        times = uses.place(produced, starts, _reach(domain, state, produced))
+        times = uses.place(produced, starts, _reach(domain, state, produced, uses.portable))
         timed += [TimedAction(t, action, subtask.id) for t, action in zip(times, produced, strict=True)]
         end[subtask.id] = max(times, default=start - 1) + 1
         for robot in robots:
@@ -109,19 +110,22 @@ def _first_goal_change(domain: Domain, state: State, plan: Sequence[GroundAction
     return 0
 
 
-def _reach(domain: Domain, state: State, plan: Sequence[GroundAction]) -> list[frozenset[str]]:
-    """Per action, what holds its arguments and what they hold, in the state it runs in: the domain's actions name
-    only their arguments, yet slicing the lettuce on a plate must not overlap carrying the plate away."""
+def _reach(domain: Domain, state: State, plan: Sequence[GroundAction],
+           portable: frozenset[str]) -> list[frozenset[str]]:
+    """Per action, what holds its arguments and what they hold, in the state it runs in, through ``portable``
+    objects only: slicing the lettuce on a plate must not overlap carrying the plate away, but what does not move
+    (a fridge, a counter, the floor) carries nothing, so putting the lettuce into the fridge leaves the apple in
+    it alone."""
     found: list[frozenset[str]] = []
     for action in plan:
         inside = [a.args for a in state if a.predicate == PLACE_PREDICATE and len(a.args) == 2]
         reached = set(action.args)
         for going_up in (True, False):
-            frontier = set(action.args)
+            frontier = set(action.args) & portable
             while frontier:
                 step = {p if going_up else o for o, p in inside if (o if going_up else p) in frontier} - reached
                 reached |= step
-                frontier = step
+                frontier = step & portable
         found.append(frozenset(reached - set(action.args)))
         state = apply_all(domain, state, [action])
     return found
@@ -154,23 +158,31 @@ _CHANGEABLE = ("pickupable", "openable", "toggleable", "single-slot", "sliceable
 
 
 class _Uses:
-    """When each object and robot is used, so that an action goes as early as only real conflicts allow.
+    """When each fact, object and robot is used, so that an action goes as early as only real conflicts allow.
 
-    An action waits for its robots' previous actions and for every action placed before it that names one of its
-    objects (other than shared bookkeeping objects): the same object, the same receptacle, an open or close of a
-    shared one. That is sound because an action's preconditions and effects name only its arguments, each
-    subtask's plan is valid from the state the subtasks placed before it leave, and reordering a plan so that
-    every action stays after the earlier ones it shares a robot or an object with keeps it valid. Open surfaces
-    (counters, tables: no fact about them alone can change) only may not be used by two robots at one time
+    An action waits for its robots' previous actions and for every action placed before it that *interferes*
+    with it: one that changes a fact it needs or changes, or needs a fact it changes (the ground preconditions
+    and effects of both; putting the apple and the lettuce into one open fridge do not interfere, closing it
+    and putting into it do). That is sound: each subtask's plan is valid from the state the subtasks placed
+    before it leave, and a reordering that keeps every interfering pair in order keeps a valid plan valid
+    (actions of one time index interfere with none of the others, as the validator asks). Besides, what can be
+    carried (a pickupable object, what holds it, what it holds) is used by one action after another, as in the
+    simulator a plate carried away takes the lettuce on it; no two actions of one time index name one object
+    (other than bookkeeping objects), and open surfaces (counters, tables) are not used twice in one time
     index. GoToObject goes right before the action it serves.
     """
 
-    def __init__(self, hp: HouseholdProblem, init: State) -> None:
+    def __init__(self, domain: Domain, hp: HouseholdProblem, init: State) -> None:
+        self.domain = domain
         self.robots = robot_objects(hp)
         self.ignored = household.shared_objects(hp) | self.robots
         fixed = {a.args[0] for a in init if len(a.args) == 1 and a.predicate in _CHANGEABLE}
         self.surfaces = frozenset(a.args[0] for a in init if a.predicate == "receptacle" and a.args[0] not in fixed)
+        self.portable = frozenset(a.args[0] for a in init if a.predicate == "pickupable")
+        self.static = static_predicates(domain)
         self.last: dict[str, int] = {}
+        self.wrote: dict[Atom, int] = {}
+        self.read: dict[Atom, int] = {}
         self.at: dict[str, set[int]] = {}
         self.free: dict[str, int] = {}
 
@@ -184,10 +196,17 @@ class _Uses:
             if action.name == NAVIGATION_ACTION and robots:
                 pending.setdefault(robots[0], []).append(i)
                 continue
-            objects = sorted({a for a in action.args if a not in self.ignored} | (reach[i] - self.ignored))
+            effects = instantiate(self.domain.action(action.name), action.args)
+            reads = {lit.atom for lit in effects.preconditions if lit.atom.predicate not in self.static}
+            writes = effects.add | effects.delete
+            named = {a for a in action.args if a not in self.ignored}
+            carried = sorted(o for o in named | (reach[i] - self.ignored) if o in self.portable)
+            once = sorted(named | (reach[i] & self.surfaces))  # not two of them in one time index
             when = max([starts[i]] + [self.free.get(r, 0) + len(pending.get(r, ())) for r in robots]
-                       + [self.last[o] + 1 for o in objects if o not in self.surfaces and o in self.last])
-            while any(when in self.at.get(o, ()) for o in objects if o in self.surfaces):
+                       + [self.wrote[x] + 1 for x in reads | writes if x in self.wrote]
+                       + [self.read[x] + 1 for x in writes if x in self.read]
+                       + [self.last[o] + 1 for o in carried if o in self.last])
+            while any(when in self.at.get(o, ()) for o in once):
                 when += 1
             for r in robots:
                 waiting = pending.pop(r, [])
@@ -195,8 +214,13 @@ class _Uses:
                     times[index] = when - len(waiting) + k
                 self.free[r] = when + 1
             times[i] = when
-            for o in objects:
+            for x in writes:
+                self.wrote[x] = max(self.wrote.get(x, -1), when)
+            for x in reads:
+                self.read[x] = max(self.read.get(x, -1), when)
+            for o in carried:
                 self.last[o] = max(self.last.get(o, -1), when)
+            for o in once:
                 self.at.setdefault(o, set()).add(when)
         for robot, waiting in pending.items():  # a plan ending in GoToObject
             first = max(starts[waiting[0]], self.free.get(robot, 0))

@@ -38,7 +38,7 @@ from scaleplan.pddl.ground import GroundAction
 from scaleplan.pddl.model import Atom, Domain, Literal, Problem
 from scaleplan.pddl.write import domain_to_pddl, problem_to_pddl
 from scaleplan.pipeline.integrate import robot_objects
-from scaleplan.pipeline.navigation import last_places, place_navigation
+from scaleplan.pipeline.navigation import NAVIGATION_ACTION, last_places, place_navigation
 from scaleplan.pipeline.outcome import TidyUp, TimedAction
 from scaleplan.pipeline.repair import validate
 from scaleplan.planners.registry import PLANNERS
@@ -224,27 +224,37 @@ def _place(domain: Domain, hp: HouseholdProblem, timed: tuple[TimedAction, ...],
             continue
         plan, _ = place_navigation(domain, plan, {robot: places.get(robot)})
         end_of_plan = 1 + max((t.time for t in timed), default=-1)
-        for start in (_clear_start(timed, plan, earliest, shared), max(earliest, end_of_plan)):
-            merged = tuple(sorted(timed + tuple(TimedAction(start + k, a, TIDY_SUBTASK) for k, a in enumerate(plan)),
+        # the first start at which it fits (before the plate the knife lies on is carried off), else the end
+        for start in [*range(earliest, max(earliest, end_of_plan)), max(earliest, end_of_plan)]:
+            times = _clear_times(timed, plan, start, shared)
+            merged = tuple(sorted(timed + tuple(TimedAction(t, a, TIDY_SUBTASK) for t, a in zip(times, plan,
+                                                                                                    strict=True)),
                                   key=lambda t: (t.time, t.action)))
             verdict = validate(domain, hp, merged)
             if verdict.valid:
                 return merged, verdict.state
-            reason = f"it would break the plan ({verdict.message})"
+            if start == earliest or start >= end_of_plan:
+                reason = f"it would break the plan ({verdict.message})"
     return reason
 
 
-def _clear_start(timed: Sequence[TimedAction], plan: Sequence[GroundAction], earliest: int,
-                 shared: frozenset[str] | set[str]) -> int:
-    """The first time from ``earliest`` at which no step of ``plan`` shares an object with another robot's action."""
+def _clear_times(timed: Sequence[TimedAction], plan: Sequence[GroundAction], start: int,
+                 shared: frozenset[str] | set[str]) -> list[int]:
+    """A time for each step of ``plan``, one after the other from ``start``, each the first at which it shares no
+    object with another robot's action (GoToObject shares: going to an object neither holds nor moves it)."""
     used: dict[int, set[str]] = {}
     for t in timed:
-        used.setdefault(t.time, set()).update(a for a in t.action.args if a not in shared)
-    start = earliest
-    while any(used.get(start + k, set()) & (set(a.args) - shared) for k, a in enumerate(plan)
-              if a.name != "gotoobject"):
-        start += 1
-    return start
+        if t.action.name != NAVIGATION_ACTION:
+            used.setdefault(t.time, set()).update(a for a in t.action.args if a not in shared)
+    times: list[int] = []
+    when = start
+    for action in plan:
+        if action.name != NAVIGATION_ACTION:
+            while used.get(when, set()) & (set(action.args) - shared):
+                when += 1
+        times.append(when)
+        when += 1
+    return times
 
 
 def _solve(domain: Domain, hp: HouseholdProblem, state: frozenset[Atom], robot: str, end: LooseEnd,
