@@ -1,19 +1,19 @@
 """Integrate (paper §III-D): the subtasks' plans as one time-indexed multi-robot plan.
 
-Subtasks are placed in the order allocation starts them. Each one starts when its
-dependencies are done and its robots are free; each of its actions then goes at the
-first time index after its previous one at which it conflicts with nothing placed
-before: it waits for the actions that name the same object (the same receptacle, an
-open or close of a shared one), and only those - so fetching runs in parallel while
-putting into one fridge is serialised, and no two robots ever work on one object at
-once. The plan of a subtask comes from a *producer*: offline, the planner solving the
-subtask from the state the subtasks before it leave; with a model, the model's own
-action sequence grounded against that state (see :func:`grounded_steps`).
+Subtasks are planned in the instruction's order (each after those it depends on), each
+from the state the ones before it leave. Each action then goes at the first time index
+after its robot's previous one at which nothing placed before interferes with it (see
+:class:`_Uses`): two puts into one open fridge run side by side, closing it waits for
+them. A subtask that follows another ("first A, then B") fetches beside it and waits
+only to reach its goal. When the robots allocated cannot do a subtask from the state
+reached, a free robot that can does it, or the whole team together. The plan of a
+subtask comes from a *producer*: offline, the planner solving the subtask from the
+state the subtasks before it leave; with a model, the model's own action sequence
+grounded against that state (see :func:`grounded_steps`).
 
 Parallel subtasks are planned one after the other against the sequential state. That
-is sound: an action's preconditions name only its own arguments, so an action that
-relied on an effect of a subtask running beside it names one of that effect's
-objects, and waits for it (see :class:`_Uses`).
+is sound: an action that relied on an effect of a subtask running beside it needs a
+fact that subtask changes, and waits for it (see :class:`_Uses`).
 """
 
 from __future__ import annotations
@@ -161,11 +161,12 @@ class _Uses:
     """When each fact, object and robot is used, so that an action goes as early as only real conflicts allow.
 
     An action waits for its robots' previous actions and for every action placed before it that *interferes*
-    with it: one that changes a fact it needs or changes, or needs a fact it changes (the ground preconditions
-    and effects of both; putting the apple and the lettuce into one open fridge do not interfere, closing it
-    and putting into it do). That is sound: each subtask's plan is valid from the state the subtasks placed
-    before it leave, and a reordering that keeps every interfering pair in order keeps a valid plan valid
-    (actions of one time index interfere with none of the others, as the validator asks). Besides, what can be
+    with it: one that changes a fact it needs, makes true a fact it makes false or the other way round, or needs
+    a fact it changes (the ground preconditions and effects of both; putting the apple and the lettuce into one
+    open fridge do not interfere, closing it and putting into it do). That is sound: each subtask's plan is
+    valid from the state the subtasks placed before it leave, and a reordering that keeps every interfering
+    pair in order keeps a valid plan valid (actions of one time index interfere with none of the others, as
+    the validator asks). Besides, what can be
     carried (a pickupable object, what holds it, what it holds) is used by one action after another, as in the
     simulator a plate carried away takes the lettuce on it; no two actions of one time index name one object
     (other than bookkeeping objects), and open surfaces (counters, tables) are not used twice in one time
@@ -181,7 +182,8 @@ class _Uses:
         self.portable = frozenset(a.args[0] for a in init if a.predicate == "pickupable")
         self.static = static_predicates(domain)
         self.last: dict[str, int] = {}
-        self.wrote: dict[Atom, int] = {}
+        self.added: dict[Atom, int] = {}
+        self.deleted: dict[Atom, int] = {}
         self.read: dict[Atom, int] = {}
         self.at: dict[str, set[int]] = {}
         self.free: dict[str, int] = {}
@@ -203,7 +205,8 @@ class _Uses:
             carried = sorted(o for o in named | (reach[i] - self.ignored) if o in self.portable)
             once = sorted(named | (reach[i] & self.surfaces))  # not two of them in one time index
             when = max([starts[i]] + [self.free.get(r, 0) + len(pending.get(r, ())) for r in robots]
-                       + [self.wrote[x] + 1 for x in reads | writes if x in self.wrote]
+                       + [self.added[x] + 1 for x in reads | effects.delete if x in self.added]
+                       + [self.deleted[x] + 1 for x in reads | effects.add if x in self.deleted]
                        + [self.read[x] + 1 for x in writes if x in self.read]
                        + [self.last[o] + 1 for o in carried if o in self.last])
             while any(when in self.at.get(o, ()) for o in once):
@@ -214,8 +217,10 @@ class _Uses:
                     times[index] = when - len(waiting) + k
                 self.free[r] = when + 1
             times[i] = when
-            for x in writes:
-                self.wrote[x] = max(self.wrote.get(x, -1), when)
+            for x in effects.add:
+                self.added[x] = max(self.added.get(x, -1), when)
+            for x in effects.delete:
+                self.deleted[x] = max(self.deleted.get(x, -1), when)
             for x in reads:
                 self.read[x] = max(self.read.get(x, -1), when)
             for o in carried:
