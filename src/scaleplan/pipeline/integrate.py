@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from scaleplan.domains import household
 from scaleplan.domains.household import HouseholdProblem
 from scaleplan.errors import InputError
-from scaleplan.pddl.ground import GroundAction, State, apply_all, instantiate
+from scaleplan.pddl.ground import GroundAction, GroundEffects, State, apply_all, instantiate
 from scaleplan.pddl.model import Atom, Domain, Literal
 from scaleplan.pipeline.allocate import Allocation
 from scaleplan.pipeline.navigation import NAVIGATION_ACTION, place_navigation
@@ -110,23 +110,41 @@ def _first_goal_change(domain: Domain, state: State, plan: Sequence[GroundAction
     return 0
 
 
-def _reach(domain: Domain, state: State, plan: Sequence[GroundAction],
-           portable: frozenset[str]) -> list[frozenset[str]]:
-    """Per action, what holds its arguments and what they hold, in the state it runs in, through ``portable``
-    objects only: slicing the lettuce on a plate must not overlap carrying the plate away, but what does not move
-    (a fridge, a counter, the floor) carries nothing, so putting the lettuce into the fridge leaves the apple in
-    it alone."""
-    found: list[frozenset[str]] = []
+@dataclass(frozen=True)
+class _Reach:
+    """What an action affects besides its arguments: ``above``, what holds them through portable objects (the
+    plate the lettuce lies on, the counter under it); ``along``, what lies in or on what it moves (the lettuce
+    on the plate it carries away)."""
+
+    above: frozenset[str]
+    along: frozenset[str]
+
+
+def _moved(effects: GroundEffects) -> frozenset[str]:
+    """The objects an action moves: whose place or holder it changes."""
+    changed = effects.add | effects.delete
+    return frozenset({a.args[0] for a in changed if a.predicate == PLACE_PREDICATE}
+                     | {a.args[1] for a in changed if a.predicate == "holding"})
+
+
+def _reach(domain: Domain, state: State, plan: Sequence[GroundAction], portable: frozenset[str]) -> list[_Reach]:
+    """Per action, its :class:`_Reach` in the state it runs in. What does not move (a fridge, a counter, the
+    floor) carries nothing: putting the lettuce into the fridge leaves the apple in it alone."""
+    found: list[_Reach] = []
     for action in plan:
         inside = [a.args for a in state if a.predicate == PLACE_PREDICATE and len(a.args) == 2]
-        reached = set(action.args)
-        for going_up in (True, False):
-            frontier = set(action.args) & portable
-            while frontier:
-                step = {p if going_up else o for o, p in inside if (o if going_up else p) in frontier} - reached
-                reached |= step
-                frontier = step & portable
-        found.append(frozenset(reached - set(action.args)))
+        above: set[str] = set()
+        frontier = set(action.args) & portable
+        while frontier:
+            step = {p for o, p in inside if o in frontier} - above - set(action.args)
+            above |= step
+            frontier = step & portable
+        along: set[str] = set()
+        frontier = set(_moved(instantiate(domain.action(action.name), action.args)))
+        while frontier:
+            frontier = {o for o, p in inside if p in frontier} - along
+            along |= frontier
+        found.append(_Reach(frozenset(above), frozenset(along)))
         state = apply_all(domain, state, [action])
     return found
 
@@ -166,9 +184,10 @@ class _Uses:
     open fridge do not interfere, closing it and putting into it do). That is sound: each subtask's plan is
     valid from the state the subtasks placed before it leave, and a reordering that keeps every interfering
     pair in order keeps a valid plan valid (actions of one time index interfere with none of the others, as
-    the validator asks). Besides, what can be
-    carried (a pickupable object, what holds it, what it holds) is used by one action after another, as in the
-    simulator a plate carried away takes the lettuce on it; no two actions of one time index name one object
+    the validator asks). Besides, an action that moves something that can be carried (picks it up, puts it
+    down) and an action on it, on what holds it or on what it holds keep their order, as in the simulator a
+    plate carried away takes the lettuce on it (putting the apple and the egg on one plate do not move it, so
+    they need not wait for each other); no two actions of one time index name one object
     (other than bookkeeping objects), and open surfaces (counters, tables) are not used twice in one time
     index. GoToObject goes right before the action it serves.
     """
@@ -181,16 +200,17 @@ class _Uses:
         self.surfaces = frozenset(a.args[0] for a in init if a.predicate == "receptacle" and a.args[0] not in fixed)
         self.portable = frozenset(a.args[0] for a in init if a.predicate == "pickupable")
         self.static = static_predicates(domain)
-        self.last: dict[str, int] = {}
+        self.moved: dict[str, int] = {}
+        self.touched: dict[str, int] = {}
         self.added: dict[Atom, int] = {}
         self.deleted: dict[Atom, int] = {}
         self.read: dict[Atom, int] = {}
         self.at: dict[str, set[int]] = {}
         self.free: dict[str, int] = {}
 
-    def place(self, plan: Sequence[GroundAction], starts: Sequence[int], reach: Sequence[frozenset[str]]) -> list[int]:
+    def place(self, plan: Sequence[GroundAction], starts: Sequence[int], reach: Sequence[_Reach]) -> list[int]:
         """A time for each action of ``plan`` (none before its entry of ``starts``), recorded as used; ``reach``
-        gives per action the objects it affects besides its arguments (what they hold, what holds them)."""
+        gives per action what it affects besides its arguments."""
         times = list(starts)
         pending: dict[str, list[int]] = {}  # per robot, its GoToObject actions waiting for the action they serve
         for i, action in enumerate(plan):
@@ -202,13 +222,15 @@ class _Uses:
             reads = {lit.atom for lit in effects.preconditions if lit.atom.predicate not in self.static}
             writes = effects.add | effects.delete
             named = {a for a in action.args if a not in self.ignored}
-            carried = sorted(o for o in named | (reach[i] - self.ignored) if o in self.portable)
-            once = sorted(named | (reach[i] & self.surfaces))  # not two of them in one time index
+            carried = sorted(o for o in named | (reach[i].above - self.ignored) if o in self.portable)
+            moves = sorted((_moved(effects) | reach[i].along) - self.ignored)
+            once = sorted(named | (reach[i].above & self.surfaces))  # not two of them in one time index
             when = max([starts[i]] + [self.free.get(r, 0) + len(pending.get(r, ())) for r in robots]
                        + [self.added[x] + 1 for x in reads | effects.delete if x in self.added]
                        + [self.deleted[x] + 1 for x in reads | effects.add if x in self.deleted]
                        + [self.read[x] + 1 for x in writes if x in self.read]
-                       + [self.last[o] + 1 for o in carried if o in self.last])
+                       + [self.moved[o] + 1 for o in {*carried, *moves} if o in self.moved]
+                       + [self.touched[o] + 1 for o in moves if o in self.touched])
             while any(when in self.at.get(o, ()) for o in once):
                 when += 1
             for r in robots:
@@ -224,7 +246,9 @@ class _Uses:
             for x in reads:
                 self.read[x] = max(self.read.get(x, -1), when)
             for o in carried:
-                self.last[o] = max(self.last.get(o, -1), when)
+                self.touched[o] = max(self.touched.get(o, -1), when)
+            for o in moves:
+                self.moved[o] = max(self.moved.get(o, -1), when)
             for o in once:
                 self.at.setdefault(o, set()).add(when)
         for robot, waiting in pending.items():  # a plan ending in GoToObject
