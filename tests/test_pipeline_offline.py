@@ -42,7 +42,7 @@ def test_instruction_plans_validates_and_meets_its_goals(scene: str, instruction
 def test_independent_subtasks_run_in_parallel_on_two_robots() -> None:
     outcome, _ = plan_instruction(PlanRequest("Put the apple in the fridge and switch off the light", execute=True))
     assert outcome.schedule is not None
-    assert len(outcome.schedule.robots) == 2
+    assert len(outcome.schedule.robots) >= 2  # a third may open the fridge meanwhile
     sequential = sum(1 for _ in outcome.schedule.steps)
     assert outcome.schedule.makespan < sequential
 

@@ -30,14 +30,15 @@ def test_two_robots_fill_one_open_drawer_side_by_side() -> None:
     outcome = _run(PlanRequest("Put the pencil and the pen in the drawer", scene="bedroom", execute=True))
     assert outcome.schedule is not None
     steps = outcome.schedule.steps
-    pencil, pen = _step(steps, "PutObject", "Pencil"), _step(steps, "PutObject", "Pen")
+    pencil, pen = _step(steps, "PutObject", "Pencil|"), _step(steps, "PutObject", "Pen|")
     assert pencil.robot != pen.robot
-    # two puts into one open drawer do not interfere: the pen (the second subtask, its robot not busy opening the
-    # drawer) goes in first, while the pencil is still being fetched
-    assert pen.time < pencil.time
-    assert _step(steps, "PickupObject", "Pencil").time <= pen.time
+    # two puts into one open drawer do not interfere: the later one's object is fetched while the first goes in
+    first, second = sorted((pencil, pen), key=lambda s: s.time)
+    assert _step(steps, "PickupObject", second.args[0].split("|")[0] + "|").time <= first.time
     opened, closed = _step(steps, "OpenObject", "Drawer"), _step(steps, "CloseObject", "Drawer")
-    assert opened.time < pen.time and closed.time > pencil.time  # opening and closing do interfere
+    assert opened.time < first.time and closed.time > second.time  # opening and closing do interfere
+    # opening needs no hand: the robot that puts first does not open the drawer before fetching
+    assert opened.robot != first.robot
 
 
 def test_then_keeps_the_order_of_the_goals_but_not_of_the_fetching() -> None:
@@ -47,7 +48,7 @@ def test_then_keeps_the_order_of_the_goals_but_not_of_the_fetching() -> None:
     steps = outcome.schedule.steps
     apple, tomato = _step(steps, "PutObject", "Apple"), _step(steps, "PutObject", "Tomato")
     assert apple.time < tomato.time  # "then"
-    assert _step(steps, "PickupObject", "Tomato").time < apple.time  # the tomato is fetched meanwhile
+    assert _step(steps, "PickupObject", "Tomato").time <= apple.time  # the tomato is fetched meanwhile
     assert len({s.robot for s in steps}) == 2
 
 

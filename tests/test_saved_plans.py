@@ -37,7 +37,7 @@ def test_trace_has_every_executed_step_with_where_the_robot_stood_and_what_chang
     lines = [json.loads(x) for x in (saved / "trace.jsonl").read_text().splitlines()]
     assert len(lines) == 9 and all(x["success"] for x in lines)
     assert all(len(x["robot_position"]) == 3 for x in lines)
-    assert {x["robot"] for x in lines} == {"robot1", "robot2"}
+    assert {x["robot"] for x in lines} == {"robot1", "robot2", "robot3"}  # robot3 opens the fridge meanwhile
     put = next(x for x in lines if x["skill"] == "PutObject")
     apple = next(oid for oid in put["state_after"] if oid.startswith("Apple"))
     assert put["state_after"][apple]["parentReceptacles"][0].startswith("Fridge")

@@ -18,6 +18,7 @@ fact that subtask changes, and waits for it (see :class:`_Uses`).
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -27,7 +28,7 @@ from scaleplan.errors import InputError
 from scaleplan.pddl.ground import GroundAction, GroundEffects, State, apply_all, instantiate
 from scaleplan.pddl.model import Atom, Domain, Literal
 from scaleplan.pipeline.allocate import Allocation
-from scaleplan.pipeline.navigation import NAVIGATION_ACTION, place_navigation
+from scaleplan.pipeline.navigation import LOCATION_PREDICATE, NAVIGATION_ACTION, place_navigation
 from scaleplan.pipeline.outcome import Subtask, SubtaskPlan, TimedAction
 from scaleplan.pipeline.relevance import PLACE_PREDICATE
 from scaleplan.planners.grounding import static_predicates
@@ -81,14 +82,19 @@ def integrate(domain: Domain, hp: HouseholdProblem, subtasks: Sequence[Subtask],
         if isinstance(produced, str):
             failures.append(f"{subtask.id} ({subtask.description}): {produced}")
             continue
-        produced, places = place_navigation(domain, produced, location)
-        location.update(places)
         # "first A, then B": B's goal is reached after A's; fetching for B may run beside A (robots and
         # objects wait action by action, _Uses)
         start = max([end.get(d, 0) for d in subtask.depends_on] + [0])
-        gate = _first_goal_change(domain, state, produced, subtask.goal)
-        starts = [0] * gate + [start] * (len(produced) - gate)
-        times = uses.place(produced, starts, _reach(domain, state, produced, uses.portable))
+        trial = _placed(domain, state, produced, subtask.goal, start, location, uses)
+        for k, action in enumerate(produced):
+            for other in _handovers(domain, hp, action, sorted(uses.robots)):
+                changed = (*produced[:k], _with_robot(domain, action, other), *produced[k + 1:])
+                tried = _placed(domain, state, changed, subtask.goal, start, location, uses)
+                if tried.end < trial.end:
+                    produced, trial = changed, tried
+        uses = trial.uses
+        location.update(trial.places)
+        produced, times = trial.actions, trial.times
         timed += [TimedAction(t, action, subtask.id) for t, action in zip(times, produced, strict=True)]
         end[subtask.id] = max(times, default=start - 1) + 1
         for robot in robots:
@@ -96,6 +102,65 @@ def integrate(domain: Domain, hp: HouseholdProblem, subtasks: Sequence[Subtask],
         state = apply_all(domain, state, produced)
     timed.sort(key=lambda t: (t.time, t.action))
     return Integration(tuple(timed), tuple(failures))
+
+
+@dataclass(frozen=True)
+class _Placement:
+    """A subtask's actions with navigation, their times, the robots' places after them, and the uses after."""
+
+    actions: tuple[GroundAction, ...]
+    times: tuple[int, ...]
+    places: dict[str, str]
+    uses: _Uses
+
+    @property
+    def end(self) -> int:
+        return max(self.times, default=-1) + 1
+
+
+def _placed(domain: Domain, state: State, plan: Sequence[GroundAction], goal: Sequence[Literal], start: int,
+            location: dict[str, str], uses: _Uses) -> _Placement:
+    """``plan`` placed on a copy of ``uses``: its goal reached no sooner than ``start``."""
+    actions, places = place_navigation(domain, plan, location)
+    gate = _first_goal_change(domain, state, actions, goal)
+    starts = [0] * gate + [start] * (len(actions) - gate)
+    trial = uses.fork()
+    times = trial.place(actions, starts, _reach(domain, state, actions, trial.portable))
+    return _Placement(actions, tuple(times), places, trial)
+
+
+def _handovers(domain: Domain, hp: HouseholdProblem, action: GroundAction, team: Sequence[str]) -> list[str]:
+    """The other robots that could do ``action`` in its robot's place: it needs of its one robot only a skill
+    (static facts) and to be at an object, and changes nothing about it - opening the fridge, switching off the
+    microwave, not picking up (the hand) or slicing (the knife in it)."""
+    schema = domain.action(action.name)
+    robots = [i for i, p in enumerate(schema.parameters) if p.type == "robot"]
+    if len(robots) != 1 or action.name == NAVIGATION_ACTION:
+        return []
+    variable = schema.parameters[robots[0]].name
+    if any(variable in a.args for a in (*schema.add_effects, *schema.del_effects)):
+        return []
+    static = static_predicates(domain)
+    needs = [lit for lit in schema.preconditions if variable in lit.atom.args]
+    if any(lit.atom.predicate not in static and lit.atom.predicate != LOCATION_PREDICATE for lit in needs):
+        return []
+    mine = action.args[robots[0]]
+    found = []
+    for other in team:
+        if other == mine:
+            continue
+        effects = instantiate(schema, _with_robot(domain, action, other).args)
+        if all((lit.atom in hp.problem.init) == lit.positive for lit in effects.preconditions
+               if lit.atom.predicate in static and other in lit.atom.args):
+            found.append(other)
+    return found
+
+
+def _with_robot(domain: Domain, action: GroundAction, robot: str) -> GroundAction:
+    """``action`` by ``robot`` (its one robot argument replaced)."""
+    schema = domain.action(action.name)
+    return GroundAction(action.name, tuple(robot if p.type == "robot" else a
+                                           for p, a in zip(schema.parameters, action.args, strict=True)))
 
 
 def _first_goal_change(domain: Domain, state: State, plan: Sequence[GroundAction], goal: Sequence[Literal]) -> int:
@@ -207,6 +272,14 @@ class _Uses:
         self.read: dict[Atom, int] = {}
         self.at: dict[str, set[int]] = {}
         self.free: dict[str, int] = {}
+
+    def fork(self) -> _Uses:
+        """A copy to place a trial plan on (this one unchanged)."""
+        other = copy.copy(self)
+        for name in ("moved", "touched", "added", "deleted", "read", "free"):
+            setattr(other, name, dict(getattr(self, name)))
+        other.at = {o: set(times) for o, times in self.at.items()}
+        return other
 
     def place(self, plan: Sequence[GroundAction], starts: Sequence[int], reach: Sequence[_Reach]) -> list[int]:
         """A time for each action of ``plan`` (none before its entry of ``starts``), recorded as used; ``reach``
