@@ -86,6 +86,18 @@ def integrate(domain: Domain, hp: HouseholdProblem, subtasks: Sequence[Subtask],
         # objects wait action by action, _Uses)
         start = max([end.get(d, 0) for d in subtask.depends_on] + [0])
         trial = _placed(domain, state, produced, subtask.goal, start, location, uses)
+        if trial.end - min(trial.times, default=0) > option.duration:
+            # longer than allocation expected (the robot must first put down the knife it kept): another robot
+            # that gets it done sooner does it
+            for other in team:
+                if (other,) == robots:
+                    continue
+                again = produce(subtask, (other,), state)
+                if isinstance(again, str):
+                    continue
+                tried = _placed(domain, state, again, subtask.goal, start, location, uses)
+                if tried.end < trial.end:
+                    robots, produced, trial = (other,), again, tried
         for k, action in enumerate(produced):
             for other in _handovers(domain, hp, action, sorted(uses.robots)):
                 changed = (*produced[:k], _with_robot(domain, action, other), *produced[k + 1:])
