@@ -216,6 +216,11 @@ def _place(domain: Domain, hp: HouseholdProblem, timed: tuple[TimedAction, ...],
     reason = "no robot can do it"
     if end.holder and Atom("can-putobject", (end.holder,)) not in hp.problem.init:
         reason = f"{hp.name_of(end.holder)} holds it and cannot PutObject"
+    for robot in candidates:  # first while a robot waits anyway (not on the plan's critical path)
+        if last_use + 1 < free[robot]:
+            found = _in_a_gap(domain, hp, timed, end, robot, last_use + 1, free[robot], shared, planner, timeout)
+            if found is not None:
+                return found
     for robot in candidates:
         earliest = max(free[robot], last_use + 1)
         before = validate(domain, hp, tuple(t for t in timed if t.time < earliest))
@@ -238,10 +243,43 @@ def _place(domain: Domain, hp: HouseholdProblem, timed: tuple[TimedAction, ...],
     return reason
 
 
+def _in_a_gap(domain: Domain, hp: HouseholdProblem, timed: tuple[TimedAction, ...], end: LooseEnd, robot: str,
+              earliest: int, free: int, shared: frozenset[str] | set[str], planner: str,
+              timeout: float) -> tuple[tuple[TimedAction, ...], frozenset[Atom]] | None:
+    """The plan with the clean-up done by ``robot`` between ``earliest`` and the robot's next actions, where it
+    would wait otherwise (closing the fridge while the faucet runs), going back to where it was when its next
+    action needs it there; None when no such gap takes it."""
+    ordered = sorted(timed, key=lambda t: t.time)
+    mine = [t for t in ordered if robot in t.action.args]
+    for start in range(earliest, free):
+        later = [t for t in mine if t.time >= start]
+        if not later:
+            return None
+        before = [t for t in ordered if t.time < start]
+        here = last_places([t.action for t in before]).get(robot)
+        plan = _solve(domain, hp, validate(domain, hp, tuple(before)).state, robot, end, planner, timeout)
+        if plan is None:
+            return None
+        plan, there = place_navigation(domain, plan, {robot: here})
+        if here is not None and there.get(robot) != here and later[0].action.name != NAVIGATION_ACTION:
+            plan = (*plan, GroundAction(NAVIGATION_ACTION, (robot, here)))  # back to what it does next
+        busy = {t.time for t in mine}
+        times = _clear_times(timed, plan, start, shared, busy)
+        if max(times) >= later[0].time:
+            continue
+        merged = tuple(sorted(timed + tuple(TimedAction(t, a, TIDY_SUBTASK) for t, a in zip(times, plan, strict=True)),
+                              key=lambda t: (t.time, t.action)))
+        verdict = validate(domain, hp, merged)
+        if verdict.valid:
+            return merged, verdict.state
+    return None
+
+
 def _clear_times(timed: Sequence[TimedAction], plan: Sequence[GroundAction], start: int,
-                 shared: frozenset[str] | set[str]) -> list[int]:
+                 shared: frozenset[str] | set[str], busy: frozenset[int] | set[int] = frozenset()) -> list[int]:
     """A time for each step of ``plan``, one after the other from ``start``, each the first at which it shares no
-    object with another robot's action (GoToObject shares: going to an object neither holds nor moves it)."""
+    object with another robot's action (GoToObject shares: going to an object neither holds nor moves it) and
+    that is not in ``busy`` (the robot's own other steps)."""
     used: dict[int, set[str]] = {}
     for t in timed:
         if t.action.name != NAVIGATION_ACTION:
@@ -249,9 +287,9 @@ def _clear_times(timed: Sequence[TimedAction], plan: Sequence[GroundAction], sta
     times: list[int] = []
     when = start
     for action in plan:
-        if action.name != NAVIGATION_ACTION:
-            while used.get(when, set()) & (set(action.args) - shared):
-                when += 1
+        while when in busy or (action.name != NAVIGATION_ACTION
+                               and used.get(when, set()) & (set(action.args) - shared)):
+            when += 1
         times.append(when)
         when += 1
     return times
