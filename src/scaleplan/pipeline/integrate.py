@@ -86,9 +86,10 @@ def integrate(domain: Domain, hp: HouseholdProblem, subtasks: Sequence[Subtask],
         # objects wait action by action, _Uses)
         start = max([end.get(d, 0) for d in subtask.depends_on] + [0])
         trial = _placed(domain, state, produced, subtask.goal, start, location, uses)
-        if trial.end - min(trial.times, default=0) > option.duration:
-            # longer than allocation expected (the robot must first put down the knife it kept): another robot
-            # that gets it done sooner does it
+        soonest = max(start, min(uses.free.get(r, 0) for r in uses.robots)) if uses.robots else start
+        if trial.end > soonest + option.duration:
+            # later than a free robot could end it (the robot must first put down the knife it kept, or it is
+            # still opening the fridge for another subtask): another robot that gets it done sooner does it
             for other in team:
                 if (other,) == robots:
                     continue
