@@ -190,8 +190,10 @@ def filter_problem(
        relevant objects that pass. If that leaves nothing, it takes every object its static facts and type
        allow (the slicers, for slicing), one per group of interchangeable objects - unless the needed
        atom already holds initially (then the achiever only restores it, and restoring never needs a new
-       object to satisfy a fluent). An open first argument of a terminal action (the actor, i.e. the
-       robot) keeps every allowed object.
+       object to satisfy a fluent), or the parameter names where something lies or who holds it and the
+       action takes it from there (``(in ?o ?from)`` of a pickup: a new such place would be a detour, never
+       the way to a need). An open first argument of a terminal action (the actor, i.e. the robot) keeps
+       every allowed object.
     5. Repeat until nothing changes; then keep the actions reachable (relaxed) from the initial state.
 
     ``A_fil`` is the set of schemas of the kept ground actions; ``O_fil`` their arguments, the goal's
