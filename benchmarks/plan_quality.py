@@ -248,7 +248,9 @@ def main() -> None:
             if mat2:
                 mat2_workload_ratios.append(outcome.schedule.makespan / workload)
         per_plan.append(f"{case.name}: makespan {outcome.schedule.makespan}, bound {bound}, one-robot bound "
-                        f"{workload}, robots {used}/{len(case.team)}, subtasks {len(outcome.subtasks)}")
+                        f"{workload}, robots {used}/{len(case.team)}, subtasks {len(outcome.subtasks)}"
+                        + (f", inside a closed receptacle: {', '.join(watch.inside_closed)}" if watch.inside_closed
+                           else ""))
         if len(outcome.subtasks) > 1:
             n["multi_n"] += 1
             n["multi"] += used > 1
@@ -260,8 +262,8 @@ def main() -> None:
                 for key, value in zip(("faults", "without", "with"), counted, strict=True):
                     n[key] += value
 
-    def mean(values: list[int] | list[float]) -> str:
-        return f"{sum(values) / len(values):.2f}" if values else "n/a"
+    def mean(values: list[int] | list[float], digits: int = 2) -> str:
+        return f"{sum(values) / len(values):.{digits}f}" if values else "n/a"
 
     rows = [
         ("instructions (demo + MAT2-THOR-R)", str(n["cases"])),
@@ -280,8 +282,10 @@ def main() -> None:
         ("makespan / bound (mean)", mean(ratios)),
         ("makespan / bound (max)", f"{max(ratios):.2f}" if ratios else "n/a"),
         ("makespan / bound with one-robot workloads (mean)", mean(workload_ratios)),
-        ("MAT2-THOR-R only: makespan / bound (mean)", mean(mat2_ratios)),
-        ("MAT2-THOR-R only: makespan / bound with one-robot workloads (mean)", mean(mat2_workload_ratios)),
+        ("MAT2-THOR-R only: makespan / bound (mean)", mean(mat2_ratios, 3)),
+        ("MAT2-THOR-R only: the same, the bound lowered to the makespan where it exceeds it",
+         mean([max(r, 1.0) for r in mat2_ratios], 3)),
+        ("MAT2-THOR-R only: makespan / bound with one-robot workloads (mean)", mean(mat2_workload_ratios, 3)),
         ("injected faults that took effect", "n/a" if fault_rows is None else str(n["faults"])),
         ("  goals met without execution repair", "n/a" if fault_rows is None else str(n["without"])),
         ("  goals met with execution repair", "n/a" if fault_rows is None else str(n["with"])),
