@@ -4,9 +4,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from rich.console import Console
+
 from scaleplan.bench.datasets import load_tasks
 from scaleplan.bench.runner import task_team
 from scaleplan.pipeline.outcome import PlanOutcome
+from scaleplan.pipeline.report import render_outcome
 from scaleplan.pipeline.request import PlanRequest
 from scaleplan.pipeline.run import plan_instruction
 from scaleplan.schedule import Step
@@ -63,3 +66,12 @@ def test_a_subtask_no_single_robot_can_finish_goes_to_the_team(data_dir: Path) -
     put = _step(steps, "PutObject", "Tomato")
     opened = [s.time for s in steps if s.skill == "OpenObject" and s.args[0].startswith("Microwave")]
     assert any(t < put.time for t in opened) and {s.robot for s in steps} >= {"robot1", "robot2", "robot3"}
+
+
+def test_the_subtask_table_names_the_robots_that_do_its_steps() -> None:
+    outcome = _run(PlanRequest("Put the apple in the fridge and switch off the light", scene="kitchen", execute=True))
+    console = Console(record=True, width=200)
+    render_outcome(console, outcome)
+    row = next(line for line in console.export_text().splitlines() if line.startswith("│ s1 "))
+    doing = {robot for _, robot, subtask in outcome.step_subtasks if subtask == "s1"}
+    assert len(doing) > 1 and all(robot in row for robot in doing)  # a second robot opens the fridge for it

@@ -7,7 +7,9 @@
 >>> [str(g) for g in outcome.proposal.goals]
 ['Fridge contains Apple']
 >>> print(outcome.schedule.steps[0])
-t=0 robot1: GoToObject(Fridge|-01.60|+00.00|-01.55)
+t=0 robot1: GoToObject(Apple|+01.30|+01.00|-01.60)
+>>> print(outcome.schedule.steps[3])  # meanwhile another robot opens the fridge
+t=1 robot2: OpenObject(Fridge|-01.60|+00.00|-01.55)
 
 Scenes and teams are values too:
 

@@ -4,7 +4,7 @@
 >>> from scaleplan.graph.action_graph import action_graph
 >>> picture = action_graph_svg(action_graph(load_domain("household")), kept=("gotoobject", "openobject"))
 >>> picture.count('class="node kept"'), picture.count('class="node"'), "strict edge" in picture
-(2, 28, True)
+(2, 33, True)
 """
 
 from __future__ import annotations

@@ -105,8 +105,12 @@ def render_outcome(console: Console, outcome: PlanOutcome) -> None:
         for column in ("id", "subtask", "after", "robots"):
             table.add_column(column)
         assignment = outcome.allocation.assignment if outcome.allocation else {}
+        doing: dict[str, set[str]] = {}  # who does its steps: integration may hand an OpenObject to another robot
+        for _, robot, subtask in outcome.step_subtasks:
+            doing.setdefault(subtask, set()).add(robot)
         for s in outcome.subtasks:
-            who = ", ".join(assignment[s.id].robots) if s.id in assignment else "-"
+            robots = sorted(doing[s.id]) if s.id in doing else assignment[s.id].robots if s.id in assignment else ()
+            who = ", ".join(robots) or "-"
             table.add_row(m(s.id), m(s.description), m(", ".join(s.depends_on) or "-"), m(who))
         console.print(table)
     if outcome.schedule is not None and outcome.schedule.steps:
