@@ -1,35 +1,37 @@
 """Integrate (paper §III-D): the subtasks' plans as one time-indexed multi-robot plan.
 
-Subtasks are placed in the order allocation starts them. Each one starts when its
-dependencies are done and its robots are free; each of its actions then goes at the
-first time index after its previous one at which it conflicts with nothing placed
-before: it waits for the actions that name the same object (the same receptacle, an
-open or close of a shared one), and only those - so fetching runs in parallel while
-putting into one fridge is serialised, and no two robots ever work on one object at
-once. The plan of a subtask comes from a *producer*: offline, the planner solving the
-subtask from the state the subtasks before it leave; with a model, the model's own
-action sequence grounded against that state (see :func:`grounded_steps`).
+Subtasks are planned in the instruction's order (each after those it depends on), each
+from the state the ones before it leave. Each action then goes at the first time index
+after its robot's previous one at which nothing placed before interferes with it (see
+:class:`_Uses`): two puts into one open fridge run side by side, closing it waits for
+them. A subtask that follows another ("first A, then B") fetches beside it and waits
+only to reach its goal. When the robots allocated cannot do a subtask from the state
+reached, a free robot that can does it, or the whole team together. The plan of a
+subtask comes from a *producer*: offline, the planner solving the subtask from the
+state the subtasks before it leave; with a model, the model's own action sequence
+grounded against that state (see :func:`grounded_steps`).
 
 Parallel subtasks are planned one after the other against the sequential state. That
-is sound: an action's preconditions name only its own arguments, so an action that
-relied on an effect of a subtask running beside it names one of that effect's
-objects, and waits for it (see :class:`_Uses`).
+is sound: an action that relied on an effect of a subtask running beside it needs a
+fact that subtask changes, and waits for it (see :class:`_Uses`).
 """
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from scaleplan.domains import household
 from scaleplan.domains.household import HouseholdProblem
 from scaleplan.errors import InputError
-from scaleplan.pddl.ground import GroundAction, State, apply_all
-from scaleplan.pddl.model import Domain
+from scaleplan.pddl.ground import GroundAction, GroundEffects, State, apply_all, instantiate
+from scaleplan.pddl.model import Atom, Domain, Literal
 from scaleplan.pipeline.allocate import Allocation
-from scaleplan.pipeline.navigation import NAVIGATION_ACTION, place_navigation
+from scaleplan.pipeline.navigation import LOCATION_PREDICATE, NAVIGATION_ACTION, place_navigation
 from scaleplan.pipeline.outcome import Subtask, SubtaskPlan, TimedAction
 from scaleplan.pipeline.relevance import PLACE_PREDICATE
+from scaleplan.planners.grounding import static_predicates
 from scaleplan.schedule import Schedule, Step
 from scaleplan.task import TerminalAction
 
@@ -47,7 +49,7 @@ def integrate(domain: Domain, hp: HouseholdProblem, subtasks: Sequence[Subtask],
               init: State, produce: Producer) -> Integration:
     """See the module docstring. Subtasks whose producer fails are left out and named in ``failures``."""
     ordered = _in_order(subtasks)
-    uses = _Uses(hp, init)
+    uses = _Uses(domain, hp, init)
     team = sorted(hp.object_ids[r] for r in robot_objects(hp))
     state = init
     end: dict[str, int] = {}
@@ -71,13 +73,41 @@ def integrate(domain: Domain, hp: HouseholdProblem, subtasks: Sequence[Subtask],
                 again = produce(subtask, (other,), state)
                 if not isinstance(again, str):
                     robots, produced = (other,), again
+        if isinstance(produced, str) and len(team) > 1:
+            # or only several together can (an earlier subtask left the plate in the closed, running microwave:
+            # one robot switches it off, one opens it, one puts the tomato on the plate)
+            again = produce(subtask, tuple(team), state)
+            if not isinstance(again, str):
+                robots, produced = tuple(team), again
         if isinstance(produced, str):
             failures.append(f"{subtask.id} ({subtask.description}): {produced}")
             continue
-        produced, places = place_navigation(domain, produced, location)
-        location.update(places)
-        start = max([end.get(d, 0) for d in subtask.depends_on] + [0])  # robots wait action by action (_Uses)
-        times = uses.place(produced, start, _reach(domain, state, produced))
+        # "first A, then B": B's goal is reached after A's; fetching for B may run beside A (robots and
+        # objects wait action by action, _Uses)
+        start = max([end.get(d, 0) for d in subtask.depends_on] + [0])
+        trial = _placed(domain, state, produced, subtask.goal, start, location, uses)
+        soonest = max(start, min(uses.free.get(r, 0) for r in uses.robots)) if uses.robots else start
+        if trial.end > soonest + option.duration:
+            # later than a free robot could end it (the robot must first put down the knife it kept, or it is
+            # still opening the fridge for another subtask): another robot that gets it done sooner does it
+            for other in team:
+                if (other,) == robots:
+                    continue
+                again = produce(subtask, (other,), state)
+                if isinstance(again, str):
+                    continue
+                tried = _placed(domain, state, again, subtask.goal, start, location, uses)
+                if tried.end < trial.end:
+                    robots, produced, trial = (other,), again, tried
+        for k, action in enumerate(produced):
+            for other in _handovers(domain, hp, action, sorted(uses.robots)):
+                changed = (*produced[:k], _with_robot(domain, action, other), *produced[k + 1:])
+                tried = _placed(domain, state, changed, subtask.goal, start, location, uses)
+                if tried.end < trial.end:
+                    produced, trial = changed, tried
+        uses = trial.uses
+        location.update(trial.places)
+        produced, times = trial.actions, trial.times
         timed += [TimedAction(t, action, subtask.id) for t, action in zip(times, produced, strict=True)]
         end[subtask.id] = max(times, default=start - 1) + 1
         for robot in robots:
@@ -87,20 +117,112 @@ def integrate(domain: Domain, hp: HouseholdProblem, subtasks: Sequence[Subtask],
     return Integration(tuple(timed), tuple(failures))
 
 
-def _reach(domain: Domain, state: State, plan: Sequence[GroundAction]) -> list[frozenset[str]]:
-    """Per action, what holds its arguments and what they hold, in the state it runs in: the domain's actions name
-    only their arguments, yet slicing the lettuce on a plate must not overlap carrying the plate away."""
-    found: list[frozenset[str]] = []
+@dataclass(frozen=True)
+class _Placement:
+    """A subtask's actions with navigation, their times, the robots' places after them, and the uses after."""
+
+    actions: tuple[GroundAction, ...]
+    times: tuple[int, ...]
+    places: dict[str, str]
+    uses: _Uses
+
+    @property
+    def end(self) -> int:
+        return max(self.times, default=-1) + 1
+
+
+def _placed(domain: Domain, state: State, plan: Sequence[GroundAction], goal: Sequence[Literal], start: int,
+            location: dict[str, str], uses: _Uses) -> _Placement:
+    """``plan`` placed on a copy of ``uses``: its goal reached no sooner than ``start``."""
+    actions, places = place_navigation(domain, plan, location)
+    gate = _first_goal_change(domain, state, actions, goal)
+    starts = [0] * gate + [start] * (len(actions) - gate)
+    trial = uses.fork()
+    times = trial.place(actions, starts, _reach(domain, state, actions, trial.portable))
+    return _Placement(actions, tuple(times), places, trial)
+
+
+def _handovers(domain: Domain, hp: HouseholdProblem, action: GroundAction, team: Sequence[str]) -> list[str]:
+    """The other robots that could do ``action`` in its robot's place: it needs of its one robot only a skill
+    (static facts) and to be at an object, and changes nothing about it - opening the fridge, switching off the
+    microwave, not picking up (the hand) or slicing (the knife in it)."""
+    schema = domain.action(action.name)
+    robots = [i for i, p in enumerate(schema.parameters) if p.type == "robot"]
+    if len(robots) != 1 or action.name == NAVIGATION_ACTION:
+        return []
+    variable = schema.parameters[robots[0]].name
+    if any(variable in a.args for a in (*schema.add_effects, *schema.del_effects)):
+        return []
+    static = static_predicates(domain)
+    needs = [lit for lit in schema.preconditions if variable in lit.atom.args]
+    if any(lit.atom.predicate not in static and lit.atom.predicate != LOCATION_PREDICATE for lit in needs):
+        return []
+    mine = action.args[robots[0]]
+    found = []
+    for other in team:
+        if other == mine:
+            continue
+        effects = instantiate(schema, _with_robot(domain, action, other).args)
+        if all((lit.atom in hp.problem.init) == lit.positive for lit in effects.preconditions
+               if lit.atom.predicate in static and other in lit.atom.args):
+            found.append(other)
+    return found
+
+
+def _with_robot(domain: Domain, action: GroundAction, robot: str) -> GroundAction:
+    """``action`` by ``robot`` (its one robot argument replaced)."""
+    schema = domain.action(action.name)
+    return GroundAction(action.name, tuple(robot if p.type == "robot" else a
+                                           for p, a in zip(schema.parameters, action.args, strict=True)))
+
+
+def _first_goal_change(domain: Domain, state: State, plan: Sequence[GroundAction], goal: Sequence[Literal]) -> int:
+    """The index of the first action of ``plan`` that changes a goal literal's atom (0 if none does): what
+    comes before it only prepares."""
+    atoms = [lit.atom for lit in goal]
+    for i, action in enumerate(plan):
+        after = apply_all(domain, state, [action])
+        if any((a in state) != (a in after) for a in atoms):
+            return i
+        state = after
+    return 0
+
+
+@dataclass(frozen=True)
+class _Reach:
+    """What an action affects besides its arguments: ``above``, what holds them through portable objects (the
+    plate the lettuce lies on, the counter under it); ``along``, what lies in or on what it moves (the lettuce
+    on the plate it carries away)."""
+
+    above: frozenset[str]
+    along: frozenset[str]
+
+
+def _moved(effects: GroundEffects) -> frozenset[str]:
+    """The objects an action moves: whose place or holder it changes."""
+    changed = effects.add | effects.delete
+    return frozenset({a.args[0] for a in changed if a.predicate == PLACE_PREDICATE}
+                     | {a.args[1] for a in changed if a.predicate == "holding"})
+
+
+def _reach(domain: Domain, state: State, plan: Sequence[GroundAction], portable: frozenset[str]) -> list[_Reach]:
+    """Per action, its :class:`_Reach` in the state it runs in. What does not move (a fridge, a counter, the
+    floor) carries nothing: putting the lettuce into the fridge leaves the apple in it alone."""
+    found: list[_Reach] = []
     for action in plan:
         inside = [a.args for a in state if a.predicate == PLACE_PREDICATE and len(a.args) == 2]
-        reached = set(action.args)
-        for going_up in (True, False):
-            frontier = set(action.args)
-            while frontier:
-                step = {p if going_up else o for o, p in inside if (o if going_up else p) in frontier} - reached
-                reached |= step
-                frontier = step
-        found.append(frozenset(reached - set(action.args)))
+        above: set[str] = set()
+        frontier = set(action.args) & portable
+        while frontier:
+            step = {p for o, p in inside if o in frontier} - above - set(action.args)
+            above |= step
+            frontier = step & portable
+        along: set[str] = set()
+        frontier = set(_moved(instantiate(domain.action(action.name), action.args)))
+        while frontier:
+            frontier = {o for o, p in inside if p in frontier} - along
+            along |= frontier
+        found.append(_Reach(frozenset(above), frozenset(along)))
         state = apply_all(domain, state, [action])
     return found
 
@@ -132,40 +254,70 @@ _CHANGEABLE = ("pickupable", "openable", "toggleable", "single-slot", "sliceable
 
 
 class _Uses:
-    """When each object and robot is used, so that an action goes as early as only real conflicts allow.
+    """When each fact, object and robot is used, so that an action goes as early as only real conflicts allow.
 
-    An action waits for its robots' previous actions and for every action placed before it that names one of its
-    objects (other than shared bookkeeping objects): the same object, the same receptacle, an open or close of a
-    shared one. That is sound because an action's preconditions and effects name only its arguments, each
-    subtask's plan is valid from the state the subtasks placed before it leave, and reordering a plan so that
-    every action stays after the earlier ones it shares a robot or an object with keeps it valid. Open surfaces
-    (counters, tables: no fact about them alone can change) only may not be used by two robots at one time
+    An action waits for its robots' previous actions and for every action placed before it that *interferes*
+    with it: one that changes a fact it needs, makes true a fact it makes false or the other way round, or needs
+    a fact it changes (the ground preconditions and effects of both; putting the apple and the lettuce into one
+    open fridge do not interfere, closing it and putting into it do). That is sound: each subtask's plan is
+    valid from the state the subtasks placed before it leave, and a reordering that keeps every interfering
+    pair in order keeps a valid plan valid (actions of one time index interfere with none of the others, as
+    the validator asks). Besides, an action that moves something that can be carried (picks it up, puts it
+    down) and an action on it, on what holds it or on what it holds keep their order, as in the simulator a
+    plate carried away takes the lettuce on it (putting the apple and the egg on one plate do not move it, so
+    they need not wait for each other); no two actions of one time index name one object
+    (other than bookkeeping objects), and open surfaces (counters, tables) are not used twice in one time
     index. GoToObject goes right before the action it serves.
     """
 
-    def __init__(self, hp: HouseholdProblem, init: State) -> None:
+    def __init__(self, domain: Domain, hp: HouseholdProblem, init: State) -> None:
+        self.domain = domain
         self.robots = robot_objects(hp)
         self.ignored = household.shared_objects(hp) | self.robots
         fixed = {a.args[0] for a in init if len(a.args) == 1 and a.predicate in _CHANGEABLE}
         self.surfaces = frozenset(a.args[0] for a in init if a.predicate == "receptacle" and a.args[0] not in fixed)
-        self.last: dict[str, int] = {}
+        self.portable = frozenset(a.args[0] for a in init if a.predicate == "pickupable")
+        self.static = static_predicates(domain)
+        self.moved: dict[str, int] = {}
+        self.touched: dict[str, int] = {}
+        self.added: dict[Atom, int] = {}
+        self.deleted: dict[Atom, int] = {}
+        self.read: dict[Atom, int] = {}
         self.at: dict[str, set[int]] = {}
         self.free: dict[str, int] = {}
 
-    def place(self, plan: Sequence[GroundAction], start: int, reach: Sequence[frozenset[str]]) -> list[int]:
-        """A time for each action of ``plan`` (none before ``start``), recorded as used; ``reach`` gives per
-        action the objects it affects besides its arguments (what they hold, what holds them)."""
-        times = [start] * len(plan)
+    def fork(self) -> _Uses:
+        """A copy to place a trial plan on (this one unchanged)."""
+        other = copy.copy(self)
+        for name in ("moved", "touched", "added", "deleted", "read", "free"):
+            setattr(other, name, dict(getattr(self, name)))
+        other.at = {o: set(times) for o, times in self.at.items()}
+        return other
+
+    def place(self, plan: Sequence[GroundAction], starts: Sequence[int], reach: Sequence[_Reach]) -> list[int]:
+        """A time for each action of ``plan`` (none before its entry of ``starts``), recorded as used; ``reach``
+        gives per action what it affects besides its arguments."""
+        times = list(starts)
         pending: dict[str, list[int]] = {}  # per robot, its GoToObject actions waiting for the action they serve
         for i, action in enumerate(plan):
             robots = [a for a in action.args if a in self.robots]
             if action.name == NAVIGATION_ACTION and robots:
                 pending.setdefault(robots[0], []).append(i)
                 continue
-            objects = sorted({a for a in action.args if a not in self.ignored} | (reach[i] - self.ignored))
-            when = max([start] + [self.free.get(r, 0) + len(pending.get(r, ())) for r in robots]
-                       + [self.last[o] + 1 for o in objects if o not in self.surfaces and o in self.last])
-            while any(when in self.at.get(o, ()) for o in objects if o in self.surfaces):
+            effects = instantiate(self.domain.action(action.name), action.args)
+            reads = {lit.atom for lit in effects.preconditions if lit.atom.predicate not in self.static}
+            writes = effects.add | effects.delete
+            named = {a for a in action.args if a not in self.ignored}
+            carried = sorted(o for o in named | (reach[i].above - self.ignored) if o in self.portable)
+            moves = sorted((_moved(effects) | reach[i].along) - self.ignored)
+            once = sorted(named | (reach[i].above & self.surfaces))  # not two of them in one time index
+            when = max([starts[i]] + [self.free.get(r, 0) + len(pending.get(r, ())) for r in robots]
+                       + [self.added[x] + 1 for x in reads | effects.delete if x in self.added]
+                       + [self.deleted[x] + 1 for x in reads | effects.add if x in self.deleted]
+                       + [self.read[x] + 1 for x in writes if x in self.read]
+                       + [self.moved[o] + 1 for o in {*carried, *moves} if o in self.moved]
+                       + [self.touched[o] + 1 for o in moves if o in self.touched])
+            while any(when in self.at.get(o, ()) for o in once):
                 when += 1
             for r in robots:
                 waiting = pending.pop(r, [])
@@ -173,13 +325,23 @@ class _Uses:
                     times[index] = when - len(waiting) + k
                 self.free[r] = when + 1
             times[i] = when
-            for o in objects:
-                self.last[o] = max(self.last.get(o, -1), when)
+            for x in effects.add:
+                self.added[x] = max(self.added.get(x, -1), when)
+            for x in effects.delete:
+                self.deleted[x] = max(self.deleted.get(x, -1), when)
+            for x in reads:
+                self.read[x] = max(self.read.get(x, -1), when)
+            for o in carried:
+                self.touched[o] = max(self.touched.get(o, -1), when)
+            for o in moves:
+                self.moved[o] = max(self.moved.get(o, -1), when)
+            for o in once:
                 self.at.setdefault(o, set()).add(when)
         for robot, waiting in pending.items():  # a plan ending in GoToObject
+            first = max(starts[waiting[0]], self.free.get(robot, 0))
             for k, index in enumerate(waiting):
-                times[index] = max(start, self.free.get(robot, 0)) + k
-            self.free[robot] = max(start, self.free.get(robot, 0)) + len(waiting)
+                times[index] = first + k
+            self.free[robot] = first + len(waiting)
         return times
 
 
