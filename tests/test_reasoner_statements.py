@@ -282,3 +282,18 @@ def test_into_says_where_a_thing_goes_never_where_it_is() -> None:
 def test_beside_it_is_where_the_thing_just_named_goes() -> None:
     assert goals("Move the laptop onto the coffee table and put the remote beside it.", living_room()) == [
         "CoffeeTable contains Laptop", "CoffeeTable contains RemoteControl"]
+
+
+def test_a_polite_negative_question_is_a_request() -> None:
+    assert goals("You wouldn't pass me the remote, would you?", living_room()) == ["RemoteControl is PICKED"]
+    assert goals("Don't touch the remote.", living_room()) == []
+
+
+def test_hang_it_on_the_holder_is_the_holder_made_for_it() -> None:
+    scene = Scene("test-loo", "bathroom", (
+        SceneObject("GarbageCan|1", "GarbageCan", flags=R),
+        SceneObject("ToiletPaperHanger|1", "ToiletPaperHanger", flags=R),
+        SceneObject("ToiletPaper|1", "ToiletPaper", flags=P, parent="GarbageCan|1"),
+    ))
+    assert goals("Take the toilet roll out of the bin and hang it on the holder.", scene) == [
+        "ToiletPaperHanger contains ToiletPaper"]

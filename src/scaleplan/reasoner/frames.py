@@ -323,6 +323,16 @@ def read_frames(text: str, similar_verb: Callable[[str], str | None] | None = No
     return frames
 
 
+def _polite_negative(predicate: Any) -> bool:
+    """"You wouldn't pass me the remote?", "would you not grab the phone?", "can't you shut the window?": a
+    negated 'you' with would/could/can/will, asked as a question, is a request."""
+    children = list(predicate.children)
+    asks = any(c.tag_ == "MD" and c.lower_ in ("would", "could", "can", "will", "wo", "ca") for c in children)
+    to_you = any(c.dep_ == "nsubj" and c.lower_ in ("you", "u", "ya") for c in children)
+    question = any(t.text == "?" for t in predicate.doc[predicate.i:])
+    return asks and to_you and question
+
+
 def _thing_like(token: Any) -> bool:
     """A noun or pronoun, or a word the small parser mistags that names an object ("the remote" as ADJ)."""
     return token.pos_ in ("NOUN", "PROPN", "PRON") or token.lower_ in object_words()
@@ -389,6 +399,9 @@ def _frame(predicate: Any, tokens: list[Any], predicates: Sequence[Any],
     # order, negation and subordinating words are read, then left out of the words
     negated = any(t.dep_ == "neg" or t.lower_ in ("never", "dont") for t in tokens if t.head.i == predicate.i) or \
         any(t.lower_ in ("never",) for t in tokens)
+    if negated and _polite_negative(predicate):  # "you wouldn't fetch me the phone, love?": a request
+        negated = False
+        notes.append(f"'{predicate.lower_}' in a polite negative question read as a request")
     alone = lemma in ("leave", "let") and any(t.lower_ in vocab.left_alone for t in tokens if t.i > predicate.i)
     if alone:  # "leave the keys on the table alone": a constraint, nothing to do
         notes.append(f"'{predicate.lower_} ... alone' read as 'do not touch'")

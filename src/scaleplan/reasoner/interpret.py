@@ -719,7 +719,9 @@ def _read_clause(clause: RawClause, position: int, reader: ObjectReader, present
             objects = replace(objects, groups=objects.groups + tuple(carried))
             notes.append(f"'{' '.join(g.phrase for g in carried)}' after the place: into the {destination} too")
     if destination is None and any(t in _HOLDER_WORDS for t in destination_part):
-        destination = _own_holder(objects, present)
+        destination = _own_holder(objects, present) or (  # "hang it on the holder": what "it" is
+            _own_holder(ObjectReading(tuple(ObjectGroup("it", (t,)) for t in context.last_objects)), present)
+            if objects.pronoun else None)
         if destination is not None:  # "hang the towel on its rack": the receptacle made for it
             lost[:] = [w for w in lost if w not in _HOLDER_WORDS]
             notes.append(f"'{' '.join(destination_part)}' read as {destination}, the receptacle made for it")
