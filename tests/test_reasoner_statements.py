@@ -297,3 +297,12 @@ def test_hang_it_on_the_holder_is_the_holder_made_for_it() -> None:
     ))
     assert goals("Take the toilet roll out of the bin and hang it on the holder.", scene) == [
         "ToiletPaperHanger contains ToiletPaper"]
+
+
+def test_a_state_said_alongside_with_is_asked_for_too() -> None:
+    scene = Scene("test-reading", "living_room", (
+        SceneObject("Sofa|1", "Sofa", flags=R),
+        SceneObject("FloorLamp|1", "FloorLamp"),
+        SceneObject("Book|1", "Book", flags=P, openable=True),
+    ))
+    assert goals("Put the book on the sofa, with the big lamp on.", scene) == ["Sofa contains Book", "FloorLamp is ON"]
