@@ -306,3 +306,8 @@ def test_a_state_said_alongside_with_is_asked_for_too() -> None:
         SceneObject("Book|1", "Book", flags=P, openable=True),
     ))
     assert goals("Put the book on the sofa, with the big lamp on.", scene) == ["Sofa contains Book", "FloorLamp is ON"]
+
+
+def test_wanted_running_is_on_and_rinsing_under_the_tap_is_washing() -> None:
+    assert goals("I want the tap running.", kitchen()) == ["Faucet is ON"]
+    assert goals("Rinse the mug under the tap.", kitchen()) == ["Mug is CLEANED"]

@@ -712,6 +712,8 @@ def _read_clause(clause: RawClause, position: int, reader: ObjectReader, present
     if near and source:  # "grab the phone off the counter next to the bread": where the phone is, not a goal
         destination_part, preposition, near = [], None, False
     destination, destination_states = _destination(destination_part, reader, present, context, notes, lost)
+    if intent == Intent.WASH and destination in ("Faucet", "ShowerHead", "SinkBasin", "BathtubBasin"):
+        destination = None  # "rinse the cloth under the tap": where it is washed, which washing does anyway
     if intent == Intent.PUT and destination is not None and "and" in destination_part and objects.groups:
         more = reader.read(destination_part[destination_part.index("and") + 1:])
         carried = [g for g in more.groups if all(knowledge.can_place(t, destination, force=True) for t in g.items)]
