@@ -311,3 +311,9 @@ def test_a_state_said_alongside_with_is_asked_for_too() -> None:
 def test_wanted_running_is_on_and_rinsing_under_the_tap_is_washing() -> None:
     assert goals("I want the tap running.", kitchen()) == ["Faucet is ON"]
     assert goals("Rinse the mug under the tap.", kitchen()) == ["Mug is CLEANED"]
+
+
+def test_no_water_running_is_the_tap_off() -> None:
+    scene = Scene("test-tap", "kitchen", (SceneObject("Faucet|1", "Faucet", is_toggled=True),
+                                          SceneObject("LightSwitch|1", "LightSwitch", is_toggled=True)))
+    assert goals("Before bed: no water running, please.", scene) == ["Faucet is OFF"]

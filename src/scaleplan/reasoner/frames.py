@@ -244,6 +244,8 @@ _THEM_THINGS = re.compile(r"\bthem (\w+s)\b", re.I)
 #: "get the laptop going", "get it brewing", "have the tap running": a device made to run is switched on
 #: "I want the shower going", "I need the tap running": wanted on
 _WANT_GOING = re.compile(r"\b(want|need|like)\s+((?:the|my|a)\s+[a-z]+(?:\s+[a-z]+)?|it)\s+(?:going|running)\b", re.I)
+#: "dark and no water running", "no lights on": the thing off (running water is a tap's)
+_NONE_RUNNING = re.compile(r"\bno\s+([a-z]+)\s+(?:running|on|going|burning)\b", re.I)
 #: "read on the sofa, with the big lamp on": a state said alongside, as one more request
 _WITH_STATE = re.compile(r",\s*with\s+((?:the|my|a|that)\s+[a-z]+(?:\s+[a-z]+)?)\s+(on|off|open|closed|shut)\b", re.I)
 _GET_GOING = re.compile(r"\b(?:get|have)\s+((?:(?:the|a|an|that|this|my|your)\s+)?[a-z]+(?:\s+[a-z]+)?|it|that|this)\s+"
@@ -259,6 +261,7 @@ def normalise(text: str) -> str:
     text = _THEM_THINGS.sub(r"those \1", text)  # "smash one of them vases": dialect "them" for "those"
     text = _GET_GOING.sub(r"switch \1 on", text)
     text = _WANT_GOING.sub(r"\1 \2 on", text)
+    text = _NONE_RUNNING.sub(lambda m: f"the {'tap' if m.group(1).lower() == 'water' else m.group(1)} off", text)
     text = _WITH_STATE.sub(r", and make \1 \2", text)
 
     def word(m: re.Match[str]) -> str:
