@@ -4,6 +4,7 @@ with the exact errors and passes when the second answer is good; it fails with a
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import replace
 from typing import Any
 
 import pytest
@@ -12,7 +13,7 @@ from prompted_cases import INSTRUCTION, TEAM, allocated, decomposed, good, kitch
 from scaleplan.llm import CallLog
 from scaleplan.llm.scripted import ScriptedModel
 from scaleplan.pipeline import prompted
-from scaleplan.pipeline.outcome import Stage, StageFailure
+from scaleplan.pipeline.outcome import Proposal, Stage, StageFailure
 from scaleplan.pipeline.prompted.propose import to_proposal
 
 
@@ -112,6 +113,9 @@ def test_wrong_answer_is_repaired_once(stage: str, what: str, change: Callable[[
     log = CallLog()
     result = call(stage, ScriptedModel({stage: [change(good(stage)), good(stage)]}), log)
     assert not isinstance(result, StageFailure), result
+    if isinstance(result, Proposal):  # the propose stage notes the checks that fired
+        assert any(n.startswith("propose check: ") and words in n for n in result.notes), result.notes
+        result = replace(result, notes=())
     assert result == call(stage, ScriptedModel({stage: [good(stage)]}), CallLog())
     first, second = log.records
     assert any(words in e for e in first.errors), first.errors

@@ -7,6 +7,13 @@ user message. If that answer is still wrong the result is FAILED, naming the sta
 the errors; no exception. Transport errors (unreachable server, missing key) do raise:
 they are not the answer's fault and another round would not help.
 
+A stage may also pass ``hints``: points worth a second look that are NOT errors (an
+offline reading of the instruction mentions something the answer leaves out; the model
+may still be right). Hints are shown once: with the errors in the repair round, or, when
+the first answer had no errors, in one review round ("return it unchanged if it is
+right"). A reviewed answer is used only if it passes the checks; otherwise the first,
+valid answer stands. Hints are never checked again and never make a result FAILED.
+
 >>> from scaleplan.llm.scripted import ScriptedModel
 >>> from scaleplan.llm.protocol import ModelRequest
 >>> schema = {"type": "object", "required": ["object"], "properties": {"object": {"type": "string"}}}
@@ -16,11 +23,16 @@ they are not the answer's fault and another round would not help.
 >>> result = ask(ScriptedModel([{"object": "Banana"}, {"object": "Apple"}]), request, in_scene, stage="propose")
 >>> result.status, result.value["object"], result.first_errors
 (<AskStatus.REPAIRED: 'repaired'>, 'Apple', ("object 'Banana' is not in the scene",))
+>>> def plum_said(answer):
+...     return [] if answer["object"] == "Plum" else ["the instruction also mentions Plum"]
+>>> result = ask(ScriptedModel([{"object": "Apple"}, {"object": "Plum"}]), request, hints=plum_said, stage="propose")
+>>> result.status, result.value["object"], result.hints
+(<AskStatus.REVIEWED: 'reviewed'>, 'Plum', ('the instruction also mentions Plum',))
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from enum import Enum
 
@@ -39,6 +51,7 @@ class AskStatus(Enum):
     OK = "ok"  # the first answer was good
     REPAIRED = "repaired"  # the first answer was wrong, the repaired one is good
     FAILED = "failed"  # still wrong after the repair round
+    REVIEWED = "reviewed"  # the first answer was good but drew hints; the answer given after them is used
 
 
 @dataclass(frozen=True)
@@ -51,12 +64,16 @@ class AskResult:
     errors: tuple[str, ...]  # what is still wrong (empty unless FAILED)
     first_errors: tuple[str, ...]  # what the repair round was asked to fix (empty if OK)
     answers: tuple[ModelAnswer, ...]
+    hints: tuple[str, ...] = ()  # what the answer was asked to look at again (not errors; shown once)
 
     def __post_init__(self) -> None:
         if (self.status is AskStatus.FAILED) != bool(self.errors):
             raise ValueError("a failed result has errors and only a failed one")
-        if (self.status is AskStatus.OK) == bool(self.first_errors):
+        repair = self.status in (AskStatus.REPAIRED, AskStatus.FAILED)
+        if repair != bool(self.first_errors):
             raise ValueError("a repaired or failed result says what the repair round was asked to fix")
+        if self.status is AskStatus.REVIEWED and not self.hints:
+            raise ValueError("a reviewed result says which hints the review round showed")
 
     @property
     def ok(self) -> bool:
@@ -87,17 +104,24 @@ def answer_errors(answer: ModelAnswer, request: ModelRequest, check: Check | Non
         return [str(exc)]
 
 
-def repair_message(answer: ModelAnswer, errors: list[str]) -> tuple[Message, Message]:
-    """The two messages appended for the repair round: the model's answer and what is wrong with it."""
-    listed = "\n".join(f"- {e}" for e in errors)
-    return (
-        Message("assistant", answer.text),
-        Message(
-            "user",
-            f"Your answer has these errors:\n{listed}\n"
-            "Answer again with the complete corrected JSON only, following the same schema.",
-        ),
-    )
+def repair_message(answer: ModelAnswer, errors: Sequence[str],
+                   hints: Sequence[str] = ()) -> tuple[Message, Message]:
+    """The two messages appended for the repair round: the model's answer, what is wrong with it, and hints.
+
+    With hints and no errors this is the review round: the answer may come back unchanged.
+    """
+    hinted = "\n".join(f"- {h}" for h in hints)
+    hint_text = (f"Please also look again at these points (hints from an offline reading of the instruction, "
+                 f"not errors; follow them only where the instruction asks for it):\n{hinted}\n") if hints else ""
+    if errors:
+        listed = "\n".join(f"- {e}" for e in errors)
+        text = (f"Your answer has these errors:\n{listed}\n{hint_text}"
+                "Answer again with the complete corrected JSON only, following the same schema.")
+    else:
+        text = (f"Your answer is valid. {hint_text}"
+                "If your answer already does what the instruction asks, return it unchanged; otherwise answer "
+                "again with the complete corrected JSON only, following the same schema.")
+    return Message("assistant", answer.text), Message("user", text)
 
 
 def ask(
@@ -107,10 +131,13 @@ def ask(
     *,
     stage: str,
     log: CallLog | None = None,
+    hints: Check | None = None,
 ) -> AskResult:
-    """Ask, validate, repair once; every call goes into ``log``."""
+    """Ask, validate, repair once (showing ``hints`` once); every call goes into ``log``."""
     answers: list[ModelAnswer] = []
     first_errors: list[str] = []
+    shown: list[str] = []
+    reviewed: ModelAnswer | None = None  # a valid first answer put up for review
     current = request
     for attempt in range(REPAIR_ROUNDS + 1):
         answer = _complete(model, current, stage, attempt, log)
@@ -118,13 +145,28 @@ def ask(
         errors = answer_errors(answer, current, check)
         if log is not None:
             log.append(CallRecord.of(stage, attempt, current, answer, errors))
+        if attempt == 0 and hints is not None and answer.parsed and not validate(answer.value, request.schema):
+            shown = _hints_of(hints, answer.value)
         if not errors:
-            status = AskStatus.OK if attempt == 0 else AskStatus.REPAIRED
-            return AskResult(stage, status, answer.value, (), tuple(first_errors), tuple(answers))
+            if attempt == 0 and shown:
+                reviewed = answer
+            else:
+                status = AskStatus.REVIEWED if reviewed is not None else \
+                    AskStatus.OK if attempt == 0 else AskStatus.REPAIRED
+                return AskResult(stage, status, answer.value, (), tuple(first_errors), tuple(answers), tuple(shown))
+        elif reviewed is not None:  # the review made a good answer bad: keep the good one
+            return AskResult(stage, AskStatus.OK, reviewed.value, (), (), tuple(answers), tuple(shown))
         if attempt == 0:
             first_errors = errors
-        current = current.followed_by(repair_message(answer, errors))
-    return AskResult(stage, AskStatus.FAILED, None, tuple(errors), tuple(first_errors), tuple(answers))
+        current = current.followed_by(repair_message(answer, errors, shown))
+    return AskResult(stage, AskStatus.FAILED, None, tuple(errors), tuple(first_errors), tuple(answers), tuple(shown))
+
+
+def _hints_of(hints: Check, value: JSON) -> list[str]:
+    try:
+        return [str(h) for h in hints(value)]
+    except (InputError, ValueError):  # a hint that cannot be worked out is no hint
+        return []
 
 
 def _complete(model: ChatModel, request: ModelRequest, stage: str, attempt: int, log: CallLog | None) -> ModelAnswer:

@@ -225,7 +225,8 @@ def _propose_from_goals(job: Job) -> Proposal:
 def _propose_by_model(job: Job) -> Proposal:
     from scaleplan.pipeline import prompted
 
-    return _unless_failed(prompted.propose(_model(job), job.log, job.request.instruction, job.domain, job.scene))
+    return _unless_failed(prompted.propose(_model(job), job.log, job.request.instruction, job.domain, job.scene,
+                                           force_action=job.request.force_action))
 
 
 def _require_goals(proposal: Proposal) -> None:

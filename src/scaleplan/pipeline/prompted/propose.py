@@ -2,7 +2,11 @@
 
 The model sees the instruction, the skills (with what their arguments mean) and the
 scene's object TYPES only - never the object list. Its answer is checked: skills the
-domain has, the right number of arguments, types the scene has.
+domain has, the right number of arguments, types the scene has, and what AI2-THOR's
+object types allow (placements, states; :mod:`~scaleplan.pipeline.prompted.cross_check`).
+The offline reasoner reads the same instruction; types or household needs it finds that
+the answer leaves out become hints, shown once in the repair or review round. The checks
+that fired are the Proposal's notes (``propose check: ...``, ``propose hint: ...``).
 
 >>> from scaleplan.domains import load_domain
 >>> from scaleplan.llm import CallLog
@@ -21,10 +25,11 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from scaleplan.llm import CallLog, ChatModel, ask
+from scaleplan.llm import AskStatus, CallLog, ChatModel, ask
 from scaleplan.pddl.model import Domain
 from scaleplan.pipeline.outcome import Proposal, Stage, StageFailure
 from scaleplan.pipeline.prompted.checks import canonical_skill, scene_type, skill_errors, type_errors
+from scaleplan.pipeline.prompted.cross_check import OfflineReading, coverage_hints, fired, read_offline, world_errors
 from scaleplan.pipeline.prompted.render import object_types_text, skills_of, skills_text
 from scaleplan.pipeline.prompted.templates import load_template
 from scaleplan.task import GoalEntry, GoalState, TerminalAction
@@ -38,8 +43,9 @@ def propose_request_values(instruction: str, domain: Domain, scene: Scene) -> di
             "object_types": object_types_text(scene)}
 
 
-def check_proposal(answer: Mapping[str, Any], domain: Domain, scene: Scene) -> list[str]:
-    """Skills exist in the domain, the arity fits, every argument and goal type is in the scene."""
+def check_proposal(answer: Mapping[str, Any], domain: Domain, scene: Scene, *, force_action: bool = True) -> list[str]:
+    """Skills exist in the domain, the arity fits, every argument and goal type is in the scene, and AI2-THOR
+    allows the placements and states asked for."""
     skills = skills_of(domain)
     errors: list[str] = []
     count = len(answer["terminal_actions"])
@@ -59,10 +65,10 @@ def check_proposal(answer: Mapping[str, Any], domain: Domain, scene: Scene) -> l
         errors += type_errors(where, goal["name"], scene)
         for item in goal["contains"]:
             errors += type_errors(where, item, scene)
-    return errors
+    return errors + world_errors(answer, scene, force_action=force_action)
 
 
-def to_proposal(answer: Mapping[str, Any], scene: Scene) -> Proposal:
+def to_proposal(answer: Mapping[str, Any], scene: Scene, notes: tuple[str, ...] = ()) -> Proposal:
     """A checked answer as a Proposal, with canonical skill and type names."""
     def canonical(arg: str) -> str:
         return scene_type(scene, arg) or arg
@@ -79,14 +85,25 @@ def to_proposal(answer: Mapping[str, Any], scene: Scene) -> Proposal:
     )
     after = tuple(tuple(sorted({int(b) for b in a["after"]})) for a in answer["terminal_actions"])
     return Proposal(goals, tuple(actions), tuple(str(w) for w in answer["ungrounded"]),
-                    after if any(after) else ())
+                    after if any(after) else (), notes=notes)
 
 
-def propose(model: ChatModel, log: CallLog, instruction: str, domain: Domain, scene: Scene) -> Proposal | StageFailure:
-    """Terminal actions (skill + type args) and goal entries, or a StageFailure naming the errors."""
+def propose(model: ChatModel, log: CallLog, instruction: str, domain: Domain, scene: Scene, *,
+            force_action: bool = True, reading: OfflineReading | None = None) -> Proposal | StageFailure:
+    """Terminal actions (skill + type args) and goal entries, or a StageFailure naming the errors.
+
+    ``reading`` is the offline reading the hints compare against (default: read now).
+    """
     template = load_template(TEMPLATE)
     request = template.request(propose_request_values(instruction, domain, scene))
-    result = ask(model, request, lambda a: check_proposal(a, domain, scene), stage=Stage.PROPOSE.value, log=log)
+    offline = read_offline(instruction, scene) if reading is None else reading
+    result = ask(model, request, lambda a: check_proposal(a, domain, scene, force_action=force_action),
+                 stage=Stage.PROPOSE.value, log=log, hints=lambda a: coverage_hints(a, offline))
+    notes = (*fired("check", result.first_errors), *fired("hint", result.hints))
+    if offline.unavailable:
+        notes += (f"propose: no offline cross-check ({offline.unavailable})",)
     if not result.ok:
         return StageFailure(Stage.PROPOSE, result.message())
-    return to_proposal(result.value, scene)
+    if result.status is not AskStatus.OK:
+        notes += (f"propose: the model's answer was {result.status.value}",)
+    return to_proposal(result.value, scene, notes)
