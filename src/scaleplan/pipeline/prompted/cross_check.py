@@ -48,6 +48,8 @@ _SURFACES = frozenset({"StoveBurner", "CounterTop", "DiningTable", "CoffeeTable"
 
 #: A goal state -> the capability it needs (an ObjectType field) and what to say when the type lacks it.
 #: HOT and COLD are left to planning: whether something can be heated depends on the scene's appliances.
+#: CLEANED too: washing under a running faucet counts for any type that fits in a basin (the benchmarks wash
+#: Lettuce and Knife, which are not dirtyable).
 _STATE_NEEDS: Mapping[GoalState, tuple[str, str]] = {
     GoalState.ON: ("toggleable", "cannot be switched on or off"),
     GoalState.OFF: ("toggleable", "cannot be switched on or off"),
@@ -55,7 +57,6 @@ _STATE_NEEDS: Mapping[GoalState, tuple[str, str]] = {
     GoalState.CLOSED: ("openable", "cannot be opened or closed"),
     GoalState.SLICED: ("sliceable", "cannot be sliced"),
     GoalState.COOKED: ("cookable", "cannot be cooked"),
-    GoalState.CLEANED: ("dirtyable", "never gets dirty, so it cannot be cleaned"),
     GoalState.FILLED: ("can_fill_with_liquid", "cannot be filled with liquid"),
     GoalState.BROKEN: ("breakable", "cannot break"),
     GoalState.PICKED: ("pickupable", "cannot be picked up"),
@@ -65,8 +66,7 @@ _STATE_NEEDS: Mapping[GoalState, tuple[str, str]] = {
 #: A one-object skill -> the capability its object needs (GoToObject, PickupObject are checked elsewhere).
 _SKILL_NEEDS: Mapping[str, GoalState] = {
     "OpenObject": GoalState.OPENED, "CloseObject": GoalState.CLOSED, "SwitchOn": GoalState.ON,
-    "SwitchOff": GoalState.OFF, "SliceObject": GoalState.SLICED, "CleanObject": GoalState.CLEANED,
-    "BreakObject": GoalState.BROKEN,
+    "SwitchOff": GoalState.OFF, "SliceObject": GoalState.SLICED, "BreakObject": GoalState.BROKEN,
 }
 
 
@@ -80,7 +80,7 @@ def _article(name: str) -> str:
 
 def placement_error(held: str, receptacle: str, scene: Scene, *, force_action: bool) -> str | None:
     """Why AI2-THOR refuses to put ``held`` in/on ``receptacle``, with what to do instead; None when it allows it."""
-    if knowledge.can_place(held, receptacle, force=force_action):
+    if any(knowledge.can_place(f.name, receptacle, force=force_action) for f in _forms(held)):
         return None
     target = receptacle
     prep = "on" if target in _SURFACES else "in"
@@ -100,18 +100,23 @@ def placement_error(held: str, receptacle: str, scene: Scene, *, force_action: b
     return f"{refused} (AI2-THOR's placement rules){where}"
 
 
+def _forms(type_name: str) -> tuple[knowledge.ObjectType, ...]:
+    """A type and the pieces it is or becomes: goals write "Bread" in a Toaster for its slice, "Egg" cooked for
+    the cracked egg."""
+    info = knowledge.object_type(type_name)
+    names = (info.name, info.base_type, info.sliced_type, info.broken_type)
+    return tuple(knowledge.object_type(n) for n in dict.fromkeys(n for n in names if n))
+
+
 def state_error(type_name: str, state: GoalState) -> str | None:
-    """Why a type can never be in ``state`` (from its capability flags); None when it can."""
+    """Why a type can never be in ``state`` (from its capability flags, or its pieces'); None when it can."""
     need = _STATE_NEEDS.get(state)
     if need is None:
         return None
-    info = knowledge.object_type(type_name)
-    if state is GoalState.SLICED:
-        info = knowledge.object_type(knowledge.base_type(type_name))
-    if state in (GoalState.ON, GoalState.OFF) and info.name == "StoveBurner":
+    if state in (GoalState.ON, GoalState.OFF) and knowledge.object_type(type_name).name == "StoveBurner":
         return None  # switched through its StoveKnob
     field, why = need
-    return None if getattr(info, field) else f"{type_name} {why}"
+    return None if any(getattr(f, field) for f in _forms(type_name)) else f"{type_name} {why}"
 
 
 def world_errors(answer: Mapping[str, Any], scene: Scene, *, force_action: bool) -> list[str]:
@@ -195,7 +200,8 @@ def read_offline(instruction: str, scene: Scene) -> OfflineReading:
             continue
         for t in _entry_types(goal):
             types.setdefault(t, str(goal))
-    for action in reading.terminal_actions:
+    # the terminal actions say how (a pan on the burner), which the model may choose differently: only without goals
+    for action in () if reading.goals else reading.terminal_actions:
         for t in action.args:
             if knowledge.canonical_type(t):
                 types.setdefault(t, str(action))
