@@ -234,10 +234,10 @@ def coverage_hints(answer: Mapping[str, Any], reading: OfflineReading) -> list[s
     for type_name, goals in missing.items():
         hints.append(f"the instruction also mentions {type_name} (offline reading: {'; '.join(goals)}); "
                      "include it if it is asked for")
-    for need, cues, goals, types in reading.needs:
+    for need, cues, need_goals, types in reading.needs:
         if types and not any(_same_thing(t) in named for t in types):
             hints.append(f"the instruction reads as the household need '{need}' (words: {cues}); household "
-                         f"knowledge would ground it as {'; '.join(goals)}; include these if they are what is wished")
+                         f"knowledge would ground it as {'; '.join(need_goals)}; include these if they are wished")
     if reading.beyond and not said_ungrounded:
         hints.append(f"the offline reading finds a part AI2-THOR cannot do ({'; '.join(reading.beyond)}); if so, "
                      "leave it out of the goals and list its words in ungrounded")
