@@ -287,3 +287,20 @@ def closed_port_url() -> str:
         sock.bind(("127.0.0.1", 0))
         port = sock.getsockname()[1]
     return f"http://127.0.0.1:{port}/v1"
+
+
+def answer_by_schema(script: dict[str, list[Any]]) -> Any:
+    """Replies by the request's schema name: the next of that stage's answers (the last one repeats)."""
+    used: dict[str, int] = {}
+
+    def reply(body: dict[str, Any]) -> Reply:
+        fmt = body.get("response_format") or {}
+        name = (fmt.get("json_schema") or {}).get("name", "")
+        answers = script.get(name)
+        if not answers:
+            return Reply.text("I cannot help with that.")
+        index = used.get(name, 0)
+        used[name] = index + 1
+        return Reply.json(answers[min(index, len(answers) - 1)])
+
+    return reply

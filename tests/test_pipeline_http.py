@@ -8,33 +8,16 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Any
 
 import pytest
 
-from llm_server import ChatServer, Reply
+from llm_server import ChatServer, answer_by_schema
 from scaleplan.pipeline.outcome import Mode
 from scaleplan.pipeline.request import PlanRequest
 from scaleplan.pipeline.run import plan_instruction
 
 FIXTURE = Path(__file__).parent / "fixtures" / "scripted" / "plunger_cabinet_light.json"
 SECRET = "sk-test-do-not-leak-1234567890"
-
-
-def answer_by_schema(script: dict[str, list[Any]]) -> Any:
-    used: dict[str, int] = {}
-
-    def reply(body: dict[str, Any]) -> Reply:
-        fmt = body.get("response_format") or {}
-        name = (fmt.get("json_schema") or {}).get("name", "")
-        answers = script.get(name)
-        if not answers:
-            return Reply.text("I cannot help with that.")
-        index = used.get(name, 0)
-        used[name] = index + 1
-        return Reply.json(answers[min(index, len(answers) - 1)])
-
-    return reply
 
 
 def test_verified_plan_over_http(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:

@@ -13,12 +13,13 @@ from typing import Any
 
 import pytest
 
-from prompted_cases import INSTRUCTION, good, kitchen_world
+from llm_server import ChatServer, answer_by_schema
+from prompted_cases import GOOD, INSTRUCTION, good, kitchen_world
 from scaleplan.bench.datasets import load_tasks
 from scaleplan.llm import AskStatus, CallLog, ask
 from scaleplan.llm.scripted import ScriptedModel
 from scaleplan.pipeline import prompted
-from scaleplan.pipeline.outcome import Proposal, Stage, StageFailure
+from scaleplan.pipeline.outcome import Mode, Proposal, Stage, StageFailure
 from scaleplan.pipeline.prompted.cross_check import (
     OfflineReading,
     coverage_hints,
@@ -29,6 +30,9 @@ from scaleplan.pipeline.prompted.cross_check import (
 )
 from scaleplan.pipeline.prompted.propose import to_proposal
 from scaleplan.pipeline.prompted.templates import load_template
+from scaleplan.pipeline.report import outcome_json
+from scaleplan.pipeline.request import PlanRequest
+from scaleplan.pipeline.run import plan_instruction
 from scaleplan.task import GoalState
 from scaleplan.world.library import load_scene
 
@@ -209,3 +213,23 @@ def test_no_world_error_on_the_benchmark_ground_truths(data_dir: Path) -> None:
         entries = [goal(g.name, g.contains, g.state.value if g.state else None) for g in task.goals]
         assert world_errors(answer([], copy.deepcopy(entries)), load_scene(task.floor_plan), force_action=True) == [], \
             task.id
+
+
+def test_over_http_the_hint_reaches_the_model_and_the_notes_reach_the_json(monkeypatch: pytest.MonkeyPatch,
+                                                                           tmp_path: Path) -> None:
+    monkeypatch.setenv("SCALEPLAN_API_KEY", "sk-test-cross-check-0123456789")
+    monkeypatch.setenv("SCALEPLAN_CACHE", str(tmp_path / "cache.sqlite"))
+    only_apple = answer([action("PutObject", "Apple", "Fridge")], [goal("Fridge", ("Apple",))])
+    script = {stage: [good(stage)] for stage in GOOD}
+    script["propose"] = [only_apple, good("propose")]
+    with ChatServer(answer_by_schema(script)) as server:
+        outcome, _ = plan_instruction(PlanRequest(INSTRUCTION, scene="kitchen", llm="openai:test-model",
+                                                  base_url=server.url, mode=Mode.VERIFIED))
+        bodies = [r.body for r in server.received]
+    assert outcome.failure is None, outcome.failure
+    assert outcome.proposal is not None and len(outcome.proposal.goals) == 2
+    review = bodies[1]["messages"][-1]["content"]
+    assert "the instruction also mentions LightSwitch" in review
+    notes = outcome_json(outcome)["notes"]
+    assert any(n.startswith("propose hint: the instruction also mentions LightSwitch") for n in notes)
+    assert "propose: the model's answer was reviewed" in notes
