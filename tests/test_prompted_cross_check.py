@@ -233,3 +233,12 @@ def test_over_http_the_hint_reaches_the_model_and_the_notes_reach_the_json(monke
     notes = outcome_json(outcome)["notes"]
     assert any(n.startswith("propose hint: the instruction also mentions LightSwitch") for n in notes)
     assert "propose: the model's answer was reviewed" in notes
+
+
+def test_a_goal_may_hold_a_thing_through_a_carrier_it_also_lists() -> None:
+    """Goal containment is recursive: the Potato in the Pot on the StoveBurner is fine; alone it is not."""
+    kitchen = load_scene("kitchen")
+    carried = answer([], [goal("StoveBurner", ("Pot", "Potato"))])
+    assert world_errors(carried, kitchen, force_action=True) == []
+    alone = world_errors(answer([], [goal("StoveBurner", ("Potato",))]), kitchen, force_action=True)
+    assert alone == ["goals[0]: a Potato cannot go on a StoveBurner: put it in a Pan or Pot on the StoveBurner"]

@@ -119,6 +119,12 @@ def state_error(type_name: str, state: GoalState) -> str | None:
     return None if any(getattr(f, field) for f in _forms(type_name)) else f"{type_name} {why}"
 
 
+def _carried(held: str, receptacle: str, contents: list[str], force_action: bool) -> bool:
+    """Goal containment is recursive: "the StoveBurner contains the Pot and the Potato" is the potato in the pot."""
+    return any(c != held and knowledge.can_place(held, c, force=force_action)
+               and knowledge.can_place(c, receptacle, force=force_action) for c in contents)
+
+
 def world_errors(answer: Mapping[str, Any], scene: Scene, *, force_action: bool) -> list[str]:
     """Placements, states and skills AI2-THOR forbids in a schema-valid propose answer (types it knows only)."""
     errors: list[str] = []
@@ -142,10 +148,10 @@ def world_errors(answer: Mapping[str, Any], scene: Scene, *, force_action: bool)
         name = _type(goal["name"])
         if name is None:
             continue
-        for item in goal["contains"]:
-            held = _type(item)
-            found = placement_error(held, name, scene, force_action=force_action) if held is not None else None
-            if found:
+        contents = [t for t in (_type(item) for item in goal["contains"]) if t is not None]
+        for held in contents:
+            found = placement_error(held, name, scene, force_action=force_action)
+            if found and not _carried(held, name, contents, force_action):
                 errors.append(f"{where}: {found}")
         state = goal["state"]
         if state is not None and state in GoalState.__members__:
