@@ -242,3 +242,12 @@ def test_a_goal_may_hold_a_thing_through_a_carrier_it_also_lists() -> None:
     assert world_errors(carried, kitchen, force_action=True) == []
     alone = world_errors(answer([], [goal("StoveBurner", ("Potato",))]), kitchen, force_action=True)
     assert alone == ["goals[0]: a Potato cannot go on a StoveBurner: put it in a Pan or Pot on the StoveBurner"]
+
+
+def test_a_review_round_without_an_answer_keeps_the_first() -> None:
+    """A script (or server) with no answer left for the optional review round does not lose the valid answer."""
+    only_apple = answer([action("PutObject", "Apple", "Fridge")], [goal("Fridge", ("Apple",))])
+    proposal, log, _ = run([only_apple])
+    assert isinstance(proposal, Proposal) and [str(g) for g in proposal.goals] == ["Fridge contains Apple"]
+    assert any("the review round got no answer" in n and "no answer left" in n for n in proposal.notes)
+    assert log.records[-1].failure

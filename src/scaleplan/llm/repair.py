@@ -12,7 +12,8 @@ offline reading of the instruction mentions something the answer leaves out; the
 may still be right). Hints are shown once: with the errors in the repair round, or, when
 the first answer had no errors, in one review round ("return it unchanged if it is
 right"). A reviewed answer is used only if it passes the checks; otherwise the first,
-valid answer stands. Hints are never checked again and never make a result FAILED.
+valid answer stands, also when the review call itself fails (``review_failure``). Hints
+are never checked again and never make a result FAILED.
 
 >>> from scaleplan.llm.scripted import ScriptedModel
 >>> from scaleplan.llm.protocol import ModelRequest
@@ -65,6 +66,7 @@ class AskResult:
     first_errors: tuple[str, ...]  # what the repair round was asked to fix (empty if OK)
     answers: tuple[ModelAnswer, ...]
     hints: tuple[str, ...] = ()  # what the answer was asked to look at again (not errors; shown once)
+    review_failure: str = ""  # why the review round got no answer (the first answer stands)
 
     def __post_init__(self) -> None:
         if (self.status is AskStatus.FAILED) != bool(self.errors):
@@ -140,7 +142,14 @@ def ask(
     reviewed: ModelAnswer | None = None  # a valid first answer put up for review
     current = request
     for attempt in range(REPAIR_ROUNDS + 1):
-        answer = _complete(model, current, stage, attempt, log)
+        try:
+            answer = _complete(model, current, stage, attempt, log)
+        except ModelError as exc:
+            if reviewed is None:
+                raise
+            # the review is optional: a valid answer is not lost because asking again failed (it is in the log)
+            return AskResult(stage, AskStatus.OK, reviewed.value, (), (), tuple(answers), tuple(shown),
+                             review_failure=str(exc))
         answers.append(answer)
         errors = answer_errors(answer, current, check)
         if log is not None:

@@ -100,6 +100,8 @@ def propose(model: ChatModel, log: CallLog, instruction: str, domain: Domain, sc
     result = ask(model, request, lambda a: check_proposal(a, domain, scene, force_action=force_action),
                  stage=Stage.PROPOSE.value, log=log, hints=lambda a: coverage_hints(a, offline))
     notes = (*fired("check", result.first_errors), *fired("hint", result.hints))
+    if result.review_failure:
+        notes += (f"propose: the review round got no answer ({result.review_failure}); the first answer stands",)
     if offline.unavailable:
         notes += (f"propose: no offline cross-check ({offline.unavailable})",)
     if not result.ok:
