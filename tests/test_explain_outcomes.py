@@ -81,8 +81,10 @@ def test_a_models_answer_about_an_impossible_goal_fails_for_the_real_reason() ->
     outcome, _ = plan_instruction(PlanRequest("Slice the plate", scene="kitchen", llm="scripted:x"),
                                   model=ScriptedModel(script))
     assert outcome.failure is not None and outcome.failure.reason is FailureReason.IMPOSSIBLE_IN_SIMULATOR
-    assert outcome.failure.message == ("making 'Plate is sliced' true is not something robots can do in AI2-THOR: "
-                                       "Plate cannot be sliced")
+    # the propose stage's world check refuses it from the type table (a Plate is not sliceable)
+    assert outcome.failure.stage is Stage.PROPOSE
+    assert "goals[0]: Plate cannot be sliced" in outcome.failure.message
+    assert "terminal_actions[0]: Plate cannot be sliced" in outcome.failure.message
 
 
 def test_reachable_goals_are_not_called_impossible() -> None:

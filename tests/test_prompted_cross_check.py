@@ -251,3 +251,14 @@ def test_a_review_round_without_an_answer_keeps_the_first() -> None:
     assert isinstance(proposal, Proposal) and [str(g) for g in proposal.goals] == ["Fridge contains Apple"]
     assert any("the review round got no answer" in n and "no answer left" in n for n in proposal.notes)
     assert log.records[-1].failure
+
+
+def test_an_answer_wrong_only_in_what_the_simulator_allows_fails_as_impossible() -> None:
+    from scaleplan.pipeline.outcome import FailureReason
+
+    plate = answer([action("SliceObject", "Plate")], [goal("Plate", state="SLICED")])
+    proposal, _, _ = run([plate, plate], "Slice the plate")
+    assert isinstance(proposal, StageFailure) and proposal.reason is FailureReason.IMPOSSIBLE_IN_SIMULATOR
+    still_unknown = answer([action("SliceObject", "Banana")], [goal("Plate", state="SLICED")])
+    proposal, _, _ = run([still_unknown, still_unknown], "Slice the plate")
+    assert isinstance(proposal, StageFailure) and proposal.reason is None

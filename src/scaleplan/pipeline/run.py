@@ -528,7 +528,7 @@ def failing_as(stage: Stage, *errors: type[Exception]) -> Iterator[None]:
 def _unless_failed(result: T | StageFailure) -> T:
     """The value of a model-driven stage (:mod:`scaleplan.pipeline.prompted` returns its failures)."""
     if isinstance(result, StageFailure):
-        raise StageFailed(result.stage, result.message)
+        raise StageFailed(result.stage, result.message, reason=result.reason)
     return result
 
 

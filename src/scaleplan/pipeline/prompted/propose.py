@@ -25,9 +25,10 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from scaleplan.llm import AskStatus, CallLog, ChatModel, ask
+from scaleplan.llm import AskResult, AskStatus, CallLog, ChatModel, ask, thaw
+from scaleplan.llm.schema import validate
 from scaleplan.pddl.model import Domain
-from scaleplan.pipeline.outcome import Proposal, Stage, StageFailure
+from scaleplan.pipeline.outcome import FailureReason, Proposal, Stage, StageFailure
 from scaleplan.pipeline.prompted.checks import canonical_skill, scene_type, skill_errors, type_errors
 from scaleplan.pipeline.prompted.cross_check import OfflineReading, coverage_hints, fired, read_offline, world_errors
 from scaleplan.pipeline.prompted.render import object_types_text, skills_of, skills_text
@@ -105,7 +106,20 @@ def propose(model: ChatModel, log: CallLog, instruction: str, domain: Domain, sc
     if offline.unavailable:
         notes += (f"propose: no offline cross-check ({offline.unavailable})",)
     if not result.ok:
-        return StageFailure(Stage.PROPOSE, result.message())
+        return StageFailure(Stage.PROPOSE, result.message(), reason=_impossible(result, domain, scene, force_action))
     if result.status is not AskStatus.OK:
         notes += (f"propose: the model's answer was {result.status.value}",)
     return to_proposal(result.value, scene, notes)
+
+
+def _impossible(result: AskResult, domain: Domain, scene: Scene, force_action: bool) -> FailureReason | None:
+    """IMPOSSIBLE_IN_SIMULATOR when the last answer is wrong only in what AI2-THOR allows ("slice the plate":
+    the model read it right, the simulator forbids it)."""
+    last = result.answers[-1] if result.answers else None
+    if last is None or not last.parsed or validate(last.value, load_template(TEMPLATE).schema):
+        return None
+    value = thaw(last.value)
+    world = world_errors(value, scene, force_action=force_action)
+    if world and check_proposal(value, domain, scene, force_action=force_action) == world:
+        return FailureReason.IMPOSSIBLE_IN_SIMULATOR
+    return None
