@@ -225,7 +225,8 @@ def _propose_from_goals(job: Job) -> Proposal:
 def _propose_by_model(job: Job) -> Proposal:
     from scaleplan.pipeline import prompted
 
-    return _unless_failed(prompted.propose(_model(job), job.log, job.request.instruction, job.domain, job.scene))
+    return _unless_failed(prompted.propose(_model(job), job.log, job.request.instruction, job.domain, job.scene,
+                                           force_action=job.request.force_action))
 
 
 def _require_goals(proposal: Proposal) -> None:
@@ -527,7 +528,7 @@ def failing_as(stage: Stage, *errors: type[Exception]) -> Iterator[None]:
 def _unless_failed(result: T | StageFailure) -> T:
     """The value of a model-driven stage (:mod:`scaleplan.pipeline.prompted` returns its failures)."""
     if isinstance(result, StageFailure):
-        raise StageFailed(result.stage, result.message)
+        raise StageFailed(result.stage, result.message, reason=result.reason)
     return result
 
 
