@@ -44,7 +44,7 @@ def _entries() -> tuple[Beyond, ...]:
     return load_beyond()
 
 
-def beyond_the_simulator(text: str) -> str | None:
+def beyond_reason(text: str) -> str | None:
     """The reason ``text`` asks for something AI2-THOR cannot express, or None."""
     words = lemmas(text)
     for entry in _entries():

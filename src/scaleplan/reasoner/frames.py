@@ -30,7 +30,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
-from functools import cache
+from functools import cache, lru_cache
 from importlib import resources
 from typing import Any
 
@@ -888,11 +888,13 @@ def verb_similarity() -> Callable[[str], str | None]:
     verbs = tuple(sorted(v for v in VERBS if len(v) > 2 and not v.endswith("ing") and not v.endswith("ed")
                          and not (v.endswith("s") and (v[:-1] in VERBS or v[:-2] in VERBS))))
 
+    @lru_cache(maxsize=4096)
     def nearest(word: str) -> str | None:
         word = word[:40]
         if len(word) < 3 or not word.isalpha():
             return None
-        best = max(verbs, key=lambda v: (string_score(word, v), v))
+        # scores below the threshold need not be exact: only a best at or above it is returned
+        best = max(verbs, key=lambda v: (string_score(word, v, VERB_STRING_THRESHOLD), v))
         if len(word) >= 4 and string_score(word, best) >= VERB_STRING_THRESHOLD:
             return best  # a slip of a short word is too often another word ("die" is no "dice")
         if not embeddings.available():

@@ -19,7 +19,7 @@ from dataclasses import replace
 
 from scaleplan.reasoner import conventions as conv
 from scaleplan.reasoner.areas import objects_on, relocations
-from scaleplan.reasoner.beyond import beyond_the_simulator
+from scaleplan.reasoner.beyond import beyond_reason
 from scaleplan.reasoner.categories import known_type
 from scaleplan.reasoner.clauses import Link, RawClause, split_clauses, tokenize, verb_lemma
 from scaleplan.reasoner.commonsense import read_needs
@@ -265,7 +265,7 @@ def _beyond_the_simulator(raw: Sequence[RawClause], readings: Sequence[ClauseRea
         if reading.goals or reading.actions or not lost[i]:
             continue
         words = (clause.source or reading.text).strip(" ,.;:!?")
-        why = beyond_the_simulator(words)
+        why = beyond_reason(words)
         if why is not None:
             said = re.sub(r"^(?:(?:and|then|also|but)\s+)+", "", words, flags=re.IGNORECASE)
             found.append(f"'{said}': {why}")

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import difflib
 from collections.abc import Sequence
+from functools import lru_cache
 from typing import Protocol
 
 from scaleplan.reasoner import embeddings
@@ -33,19 +34,25 @@ class Similarity(Protocol):
     def nearest(self, phrase: str, types: Sequence[str]) -> tuple[str, float] | None: ...
 
 
+@lru_cache(maxsize=8192)
 def _trigrams(text: str) -> frozenset[str]:
     padded = f"  {text} "
     return frozenset(padded[i : i + 3] for i in range(len(padded) - 2))
 
 
-def string_score(a: str, b: str) -> float:
-    """Similarity in [0, 1] of two lower-case strings (difflib ratio or trigram Jaccard, the higher)."""
+def string_score(a: str, b: str, floor: float = 0.0) -> float:
+    """Similarity in [0, 1] of two lower-case strings (difflib ratio or trigram Jaccard, the higher).
+
+    With ``floor``, a difflib ratio that cannot reach it (by difflib's cheap upper bounds) is not computed:
+    the score is then exact wherever it is at least ``floor``."""
     if not a or not b:
         return 0.0
-    ratio = difflib.SequenceMatcher(None, a, b).ratio()
     ta, tb = _trigrams(a), _trigrams(b)
     jaccard = len(ta & tb) / len(ta | tb)
-    return max(ratio, jaccard)
+    matcher = difflib.SequenceMatcher(None, a, b)
+    if floor > 0.0 and (matcher.real_quick_ratio() < floor or matcher.quick_ratio() < floor):
+        return jaccard
+    return max(matcher.ratio(), jaccard)
 
 
 class StringSimilarity:
@@ -63,7 +70,8 @@ class StringSimilarity:
         best: tuple[float, str] | None = None
         for name in sorted(set(types)):
             words = split_camel(name)
-            score = max(string_score(phrase, " ".join(words)), string_score(phrase.replace(" ", ""), "".join(words)))
+            score = max(string_score(phrase, " ".join(words), self.threshold),
+                        string_score(phrase.replace(" ", ""), "".join(words), self.threshold))
             if best is None or score > best[0]:
                 best = (score, name)
         if best is None or best[0] < self.threshold:
