@@ -212,6 +212,7 @@ def _speaker_seat(tokens: Sequence[str], reader: ObjectReader) -> str | None:
 
 
 _DOORS = frozenset({"door", "doors", "lid", "it"})
+_SHUT_VERBS = frozenset({"close", "shut", "open", "closed", "opened"})
 _SHUTTING = {Intent.CLOSE.value: GoalState.CLOSED, Intent.OPEN.value: GoalState.OPENED}
 
 
@@ -244,9 +245,6 @@ def _door_of_the_place(raw: Sequence[RawClause], readings: list[ClauseReading], 
         out[i] = replace(out[i], goals=(goal,), actions=actions_for_goals((goal,), present))
         lost[i] = []
     return out
-
-
-_SHUT_VERBS = frozenset({"close", "shut", "open", "closed", "opened"})
 
 
 def _openable(type_name: str, scene_types: Sequence[str] | Scene) -> bool:
@@ -629,8 +627,12 @@ _HANG_VERBS = frozenset({"hang", "hangs"})
 _HOLDER_WORDS = frozenset({"holder", "hanger", "rack", "rail", "hook", "dispenser", "stand"})
 
 
-def _own_holder(objects: ObjectReading, present: frozenset[str]) -> str | None:
-    held = {t for g in objects.groups for t in g.items}
+def _held(objects: ObjectReading) -> set[str]:
+    return {t for g in objects.groups for t in g.items}
+
+
+def _own_holder(held: set[str], present: frozenset[str]) -> str | None:
+    """The receptacle made for exactly these things ("the towel" -> TowelHolder), if the scene has it."""
     for receptacle, accepted in sorted(knowledge.SPECIFIC_RECEPTACLES.items()):
         if receptacle in present and held and held <= accepted:
             return receptacle
@@ -721,16 +723,15 @@ def _read_clause(clause: RawClause, position: int, reader: ObjectReader, present
             objects = replace(objects, groups=objects.groups + tuple(carried))
             notes.append(f"'{' '.join(g.phrase for g in carried)}' after the place: into the {destination} too")
     if destination is None and any(t in _HOLDER_WORDS for t in destination_part):
-        destination = _own_holder(objects, present) or (  # "hang it on the holder": what "it" is
-            _own_holder(ObjectReading(tuple(ObjectGroup("it", (t,)) for t in context.last_objects)), present)
-            if objects.pronoun else None)
+        # "hang it on the holder": the holder for what "it" is
+        destination = _own_holder(set(context.last_objects) if objects.pronoun else _held(objects), present)
         if destination is not None:  # "hang the towel on its rack": the receptacle made for it
             lost[:] = [w for w in lost if w not in _HOLDER_WORDS]
             notes.append(f"'{' '.join(destination_part)}' read as {destination}, the receptacle made for it")
     if repeat and destination is None:
         destination = context.last_destination
     if destination is None and intent == Intent.PUT and preposition is None and verb in _HANG_VERBS:
-        destination = _own_holder(objects, present)  # "hang the towel": on the holder made for towels
+        destination = _own_holder(_held(objects), present)  # "hang the towel": on the holder made for towels
         if destination is not None:
             notes.append(f"'{verb}' with no place: the {destination} made for it")
     if near and destination is not None:
